@@ -36,7 +36,11 @@
     var OUT = ['m0', 'm2', 'm4', 'squat_m', 'ukc_available_m', 'ukc_required_m', 'p_touch_transit',
         'allowed', 'margin_m', 'significant_motion_m', 'resonance_share', 'wave_energy_outside',
         'water_depth_m', 'duration_s', 'tz_encounter_s', 'have_extreme', 'extreme_m', 'penetration_m',
-        'squat_valid', 'blockage'];
+        'squat_valid', 'blockage', 'critical_segment'];
+    /* Segment layouts of fwb_transit_channel (enum fwb_seg / fwb_segout). */
+    var SEG_IN = ['length_m', 'depth_below_datum_m', 'bottom_width_m', 'side_slope', 'trench_height_m'];
+    var SEG_OUT = ['water_depth_m', 'squat_m', 'ukc_available_m', 'ukc_required_m', 'p_touch', 'margin_m', 'allowed'];
+    var GUIDELINE = ['pianc_depth_ratio', 'usace_factor'];
     var MOMENTS = ['m_minus1', 'm0', 'm1', 'm2', 'm4', 'hm0_m', 'tz_s', 't01_s', 'te_s', 'tp_s', 'm0_exact'];
     var KNOT_M_S = 1852.0 / 3600.0;
     var SPECTRUM_DEFAULT_N = 400;
@@ -56,7 +60,9 @@
 
     function create(M) {
         var layoutIn = M._fwb_transit_in_count(), layoutOut = M._fwb_transit_out_count();
-        if (layoutIn !== IN.length || layoutOut !== OUT.length || M._fwb_moments_count() !== MOMENTS.length)
+        if (layoutIn !== IN.length || layoutOut !== OUT.length || M._fwb_moments_count() !== MOMENTS.length ||
+            M._fwb_segment_in_count() !== SEG_IN.length || M._fwb_segment_out_count() !== SEG_OUT.length ||
+            M._fwb_guideline_count() !== GUIDELINE.length)
             throw new Error('fairway api.js does not match the module (layout ' + layoutIn + '/' + layoutOut + ')');
         var err = M._fwb_error_new();
         if (!err) throw new Error('fairway: out of memory');
@@ -118,36 +124,50 @@
             }
         }
 
-        /* One transit of a single-segment channel (closed-form RAO, modified PM sea, Barrass squat).
+        /* One transit, as `fairway ukc` (closed-form RAO, modified PM sea, Barrass squat).
          * opts: {ship: {lpp_m, beam_m, draft_m, block_coefficient, critical_point_x_m (default stern)},
-         *        segment: {length_m, depth_below_datum_m, bottom_width_m, side_slope, trench_height_m},
-         *        water_level_m, speed_m_s or speed_kn, heading_rad or heading_deg (waves relative to
-         *        the ship, 180 = head seas), hs_m, tz_s, alpha, duration_s (default length / speed),
-         *        omega_rad_s: {min, max, n} (default as the CLI: 0.05..3 rad/s, 300 points),
-         *        arrays: true to return omega_rad_s, omega_e_rad_s, rao_m_per_m, s_wave_m2_s_per_rad, sr} */
+         *        segments: [{length_m, depth_below_datum_m, bottom_width_m, side_slope, trench_height_m}, ...]
+         *        (or segment: {...} for one), water_level_m, speed_m_s or speed_kn, heading_rad or
+         *        heading_deg (waves relative to the ship, 180 = head seas), hs_m, tz_s, alpha,
+         *        duration_s (default length / speed), omega_rad_s: {min, max, n} (default as the CLI:
+         *        0.05..3 rad/s, 300 points), arrays: true to return omega_rad_s, omega_e_rad_s,
+         *        rao_m_per_m, s_wave_m2_s_per_rad, sr (of the critical segment)}
+         * The scalar results are the critical segment's (least margin) as in `fairway ukc`;
+         * p_touch_transit is the whole transit's; r.segments lists every segment. */
         function transit(opts) {
             opts = opts || {};
-            var ship = opts.ship || {}, seg = opts.segment || {}, g = opts.omega_rad_s || {min: 0.05, max: 3.0, n: 300};
+            var ship = opts.ship || {}, g = opts.omega_rad_s || {min: 0.05, max: 3.0, n: 300};
+            var segs = Array.isArray(opts.segments) ? opts.segments : [opts.segment || {}];
+            if (segs.length < 1 || segs.length > 1000)
+                return badInput('segments', 'the channel needs 1..1000 segments, got ' + segs.length);
             var speed = opts.speed_m_s !== undefined ? num(opts.speed_m_s, NaN) : num(opts.speed_kn, NaN) * KNOT_M_S;
             var heading = opts.heading_rad !== undefined ? num(opts.heading_rad, NaN)
                 : wrapHeading(num(opts.heading_deg, NaN)) * Math.PI / 180.0;
             var n = num(g.n, NaN);
             if (!(Number.isInteger(n) && n >= 2 && n <= 1000000))
                 return badInput('omega_rad_s.n', 'the frequency grid needs a whole number 2..1000000 of points, got ' + g.n);
+            var s0 = segs[0] || {};
             var v = {
                 lpp_m: ship.lpp_m, beam_m: ship.beam_m, draft_m: ship.draft_m, block_coefficient: ship.block_coefficient,
                 critical_point_x_m: num(ship.critical_point_x_m, NaN),
-                length_m: seg.length_m, depth_below_datum_m: seg.depth_below_datum_m, bottom_width_m: seg.bottom_width_m,
-                side_slope: seg.side_slope, water_level_m: opts.water_level_m, speed_m_s: speed, heading_rad: heading,
+                length_m: s0.length_m, depth_below_datum_m: s0.depth_below_datum_m, bottom_width_m: s0.bottom_width_m,
+                side_slope: s0.side_slope, water_level_m: opts.water_level_m, speed_m_s: speed, heading_rad: heading,
                 hs_m: opts.hs_m, tz_s: opts.tz_s, alpha: opts.alpha, omega_min: g.min, omega_max: g.max, omega_n: n,
-                trench_height_m: num(seg.trench_height_m, 0), duration_s: num(opts.duration_s, 0)
+                trench_height_m: num(s0.trench_height_m, 0), duration_s: num(opts.duration_s, 0)
             };
-            var arrays = !!opts.arrays, na = arrays ? n : 0;
-            var p = allocate({in: IN.length, out: OUT.length, w: na, we: na, hz: na, sw: na, sr: na});
+            var ns = segs.length, arrays = !!opts.arrays, na = arrays ? n : 0;
+            var p = allocate({in: IN.length, seg: ns * SEG_IN.length, out: OUT.length, so: ns * SEG_OUT.length,
+                w: na, we: na, hz: na, sw: na, sr: na});
             try {
                 var H = M.HEAPF64; /* after the allocations */
                 for (var i = 0; i < IN.length; i++) H[(p.in >> 3) + i] = num(v[IN[i]], NaN);
-                var rc = M._fwb_transit(p.in, IN.length, p.out, OUT.length, p.w, p.we, p.hz, p.sw, p.sr, err);
+                for (var q = 0; q < ns; q++)
+                    for (var k = 0; k < SEG_IN.length; k++) {
+                        var sv = (segs[q] || {})[SEG_IN[k]];
+                        H[(p.seg >> 3) + q * SEG_IN.length + k] = SEG_IN[k] === 'trench_height_m' ? num(sv, 0) : num(sv, NaN);
+                    }
+                var rc = M._fwb_transit_channel(p.in, IN.length, p.seg, ns, p.out, OUT.length, p.so,
+                    p.w, p.we, p.hz, p.sw, p.sr, err);
                 if (rc !== 0) return failure(rc);
                 var o = copy(p.out, OUT.length), r = {ok: true};
                 for (var j = 0; j < OUT.length; j++) r[OUT[j]] = o[j];
@@ -159,6 +179,14 @@
                 r.kc = r.ukc_available_m;
                 r.beta = r.ukc_required_m;
                 r.p_touch = r.p_touch_transit;
+                var so = copy(p.so, ns * SEG_OUT.length);
+                r.segments = [];
+                for (var a = 0; a < ns; a++) {
+                    var e = {};
+                    for (var b = 0; b < SEG_OUT.length; b++) e[SEG_OUT[b]] = so[a * SEG_OUT.length + b];
+                    e.allowed = e.allowed === 1;
+                    r.segments.push(e);
+                }
                 if (arrays) {
                     r.omega_rad_s = copy(p.w, n);
                     r.omega_e_rad_s = copy(p.we, n);
@@ -172,11 +200,37 @@
             }
         }
 
+        /* The PIANC 1997 lumped depth/draft ratio and the USACE wave allowance for a sea state, as
+         * `fairway policy` (pianc_depth_ratio, usace_allowance_m): opts {ship: {lpp_m, beam_m,
+         * draft_m}, speed_kn, hs_m, channel_type: 'outer' (default) | 'inner'}.
+         * Result: {ok, pianc_depth_ratio (null if PIANC gives none), usace_factor,
+         * usace_allowance_m = usace_factor hs_m}. */
+        function guideline(opts) {
+            opts = opts || {};
+            var ship = opts.ship || {}, ct = opts.channel_type === undefined ? 'outer' : opts.channel_type;
+            if (ct !== 'outer' && ct !== 'inner') return badInput('channel_type', "expected outer or inner, got '" + ct + "'");
+            var p = allocate({out: GUIDELINE.length});
+            try {
+                var hs = num(opts.hs_m, NaN);
+                var rc = M._fwb_guideline_depth(num(ship.lpp_m, NaN), num(ship.beam_m, NaN), num(ship.draft_m, NaN),
+                    num(opts.speed_kn, 0), ct === 'inner' ? 1 : 0, hs, p.out, err);
+                if (rc !== 0) return failure(rc);
+                var o = copy(p.out, GUIDELINE.length), r = {ok: true};
+                r.pianc_depth_ratio = o[0] >= 0 ? o[0] : null;
+                r.usace_factor = o[1] >= 0 ? o[1] : null;
+                r.usace_allowance_m = r.usace_factor === null ? null : r.usace_factor * hs;
+                return r;
+            } finally {
+                release(p);
+            }
+        }
+
         return {
             module: M,
             version: M.UTF8ToString(M._fwb_version()),
             spectrum: spectrum,
             transit: transit,
+            guideline: guideline,
             /* Free the error record; the object is unusable afterwards. */
             dispose: function () { if (err) M._fwb_error_free(err); err = 0; }
         };
@@ -189,5 +243,5 @@
         return f(moduleArgs || {}).then(create);
     }
 
-    return {load: load, create: create, IN: IN, OUT: OUT, MOMENTS: MOMENTS};
+    return {load: load, create: create, IN: IN, OUT: OUT, MOMENTS: MOMENTS, SEG_IN: SEG_IN, SEG_OUT: SEG_OUT};
 }));

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fairway/guidelines.h"
 #include "fairway/rao_closed.h"
 #include "fairway/spectrum.h"
 #include "fairway/transit.h"
@@ -208,8 +209,34 @@ enum fwb_out {
     FWB_OUT_PENETRATION_M,
     FWB_OUT_SQUAT_VALID,          /* 1 inside the squat formula's range of validity */
     FWB_OUT_BLOCKAGE,
+    FWB_OUT_CRITICAL_SEGMENT,     /* index of the segment of least margin (the values above are its) */
     FWB_OUT_N
 };
+
+/* Per-segment values of fwb_transit_channel (seg_out[i * FWB_SEGOUT_N + k]). */
+enum fwb_segout {
+    FWB_SEGOUT_WATER_DEPTH_M = 0,
+    FWB_SEGOUT_SQUAT_M,
+    FWB_SEGOUT_KC_M,
+    FWB_SEGOUT_BETA_M,
+    FWB_SEGOUT_P_TOUCH,
+    FWB_SEGOUT_MARGIN_M,
+    FWB_SEGOUT_ALLOWED,
+    FWB_SEGOUT_N
+};
+
+/* Values per segment in the segment array of fwb_transit_channel. */
+enum fwb_seg {
+    FWB_SEG_LENGTH_M = 0,
+    FWB_SEG_DEPTH_BELOW_DATUM_M,
+    FWB_SEG_BOTTOM_WIDTH_M,
+    FWB_SEG_SIDE_SLOPE,
+    FWB_SEG_TRENCH_HEIGHT_M,
+    FWB_SEG_N
+};
+
+/* Largest number of segments of a channel. */
+#define FWB_SEG_MAX 1000
 
 FWB_API int fwb_transit_in_count(void);
 FWB_API int fwb_transit_out_count(void);
@@ -221,21 +248,38 @@ int fwb_transit_out_count(void)
 {
     return FWB_OUT_N;
 }
+FWB_API int fwb_segment_in_count(void);
+FWB_API int fwb_segment_out_count(void);
+int fwb_segment_in_count(void)
+{
+    return FWB_SEG_N;
+}
+int fwb_segment_out_count(void)
+{
+    return FWB_SEGOUT_N;
+}
 
-/* One transit of a single-segment channel, closed-form RAO (Jensen et al.),
- * modified PM sea, default squat (Barrass, Eq. 5.39).
- *   in[nin]   FWB_IN_* (nin >= FWB_IN_REQUIRED; optional ones default to 0)
- *   out[nout] FWB_OUT_* (nout >= FWB_OUT_N)
- * The arrays of the chart (each may be NULL; n = in[FWB_IN_OMEGA_N] values):
+/* One transit through the channel of `nseg` segments seg[nseg * FWB_SEG_N]
+ * (FWB_SEG_*), as `fairway ukc`: closed-form RAO (Jensen et al.) at each
+ * segment's depth, modified PM sea, default squat (Barrass, Eq. 5.39).
+ *   in[nin]   FWB_IN_* (nin >= FWB_IN_REQUIRED; the FWB_IN_SEG_* values are
+ *             ignored: the segments come from seg)
+ *   out[nout] FWB_OUT_* (nout >= FWB_OUT_N): the critical segment's values
+ *             (least margin kc - beta) and the whole transit's P(touch)
+ *   seg_out   (may be NULL) nseg * FWB_SEGOUT_N values
+ * The arrays of the chart (each may be NULL; n = in[FWB_IN_OMEGA_N] values),
+ * of the critical segment:
  *   omega     the grid [rad/s]
  *   omega_e   signed encounter frequency [rad/s]
  *   hz        |H_z| at the critical point [m/m]
  *   s_wave    S(omega) of the sea [m^2 s/rad]
  *   sr        |H_z|^2 S, the response density per absolute frequency [m^2 s/rad] */
-FWB_API int fwb_transit(const double *in, int nin, double *out, int nout, double *omega, double *omega_e, double *hz,
-                        double *s_wave, double *sr, fw_error *err);
-int fwb_transit(const double *in, int nin, double *out, int nout, double *omega, double *omega_e, double *hz,
-                double *s_wave, double *sr, fw_error *err)
+FWB_API int fwb_transit_channel(const double *in, int nin, const double *seg, int nseg, double *out, int nout,
+                                double *seg_out, double *omega, double *omega_e, double *hz, double *s_wave, double *sr,
+                                fw_error *err);
+int fwb_transit_channel(const double *in, int nin, const double *seg, int nseg, double *out, int nout,
+                        double *seg_out, double *omega, double *omega_e, double *hz, double *s_wave, double *sr,
+                        fw_error *err)
 {
     fw_error_clear(err);
     if (!in || nin < FWB_IN_REQUIRED || nin > FWB_IN_N)
@@ -243,6 +287,8 @@ int fwb_transit(const double *in, int nin, double *out, int nout, double *omega,
                             (int)FWB_IN_N, nin);
     if (!out || nout < FWB_OUT_N)
         return fw_error_set(err, FW_EINVAL, "", "the transit output needs %d values, got %d", (int)FWB_OUT_N, nout);
+    if (!seg || nseg < 1 || nseg > FWB_SEG_MAX)
+        return fw_error_set(err, FW_EINVAL, "segments", "the channel needs 1..%d segments, got %d", FWB_SEG_MAX, nseg);
     double v[FWB_IN_N] = {0};
     memcpy(v, in, (size_t)nin * sizeof *in);
 
@@ -268,34 +314,37 @@ int fwb_transit(const double *in, int nin, double *out, int nout, double *omega,
     ship.critical_point_x_m = v[FWB_IN_CRITICAL_X_M];
     if ((rc = fw_ship_validate(&ship, err)) != FW_OK) return rc;
 
-    fw_channel_segment seg;
-    memset(&seg, 0, sizeof seg);
-    seg.length_m = v[FWB_IN_SEG_LENGTH_M];
-    seg.depth_below_datum_m = v[FWB_IN_SEG_DEPTH_BELOW_DATUM_M];
-    seg.bottom_width_m = v[FWB_IN_SEG_BOTTOM_WIDTH_M];
-    seg.side_slope = v[FWB_IN_SEG_SIDE_SLOPE];
-    seg.trench_height_m = v[FWB_IN_SEG_TRENCH_HEIGHT_M];
-    seg.kind = FW_CHANNEL_AUTO;
+    size_t ns = (size_t)nseg, nn = (size_t)n;
+    fw_channel_segment *segs = calloc(ns, sizeof *segs);
+    fw_segment_result *res = calloc(ns, sizeof *res);
+    double *w = malloc(nn * sizeof *w);
+    double *srb = malloc(nn * sizeof *srb);
+    fw_rao_source *src = NULL;
+    fw_transit *t = NULL;
+    if (!segs || !res || !w || !srb) {
+        rc = fw_error_set(err, FW_ENOMEM, "", "out of memory for a grid of %d points", n);
+        goto done;
+    }
+    for (size_t i = 0; i < ns; i++) {
+        const double *g = seg + i * FWB_SEG_N;
+        segs[i].length_m = g[FWB_SEG_LENGTH_M];
+        segs[i].depth_below_datum_m = g[FWB_SEG_DEPTH_BELOW_DATUM_M];
+        segs[i].bottom_width_m = g[FWB_SEG_BOTTOM_WIDTH_M];
+        segs[i].side_slope = g[FWB_SEG_SIDE_SLOPE];
+        segs[i].trench_height_m = g[FWB_SEG_TRENCH_HEIGHT_M];
+        segs[i].kind = FW_CHANNEL_AUTO;
+    }
 
     fw_transit_case tc;
     memset(&tc, 0, sizeof tc);
     tc.ship = ship;
-    tc.channel.segments = &seg;
-    tc.channel.count = 1;
+    tc.channel.segments = segs;
+    tc.channel.count = ns;
     tc.water_level_m = v[FWB_IN_WATER_LEVEL_M];
     tc.speed_m_s = v[FWB_IN_SPEED_M_S];
     tc.heading_rad = v[FWB_IN_HEADING_RAD];
     tc.duration_s = v[FWB_IN_DURATION_S];
 
-    size_t nn = (size_t)n;
-    double *w = malloc(nn * sizeof *w);
-    double *srb = malloc(nn * sizeof *srb);
-    fw_rao_source *src = NULL;
-    fw_transit *t = NULL;
-    if (!w || !srb) {
-        rc = fw_error_set(err, FW_ENOMEM, "", "out of memory for a grid of %d points", n);
-        goto done;
-    }
     if ((rc = fw_grid_uniform(lo, hi, nn, w, err)) != FW_OK) goto done;
     fw_closed_form_ship cs = {ship.lpp_m, ship.beam_m, ship.draft_m, ship.block_coefficient, 0.0};
     src = fw_rao_closed_form_new(&cs, err);
@@ -309,33 +358,35 @@ int fwb_transit(const double *in, int nin, double *out, int nout, double *omega,
         goto done;
     }
     fw_transit_result r;
-    fw_segment_result s;
-    if ((rc = fw_transit_assess(t, &sea, v[FWB_IN_ALPHA], &r, &s, err)) != FW_OK) goto done;
+    if ((rc = fw_transit_assess(t, &sea, v[FWB_IN_ALPHA], &r, res, err)) != FW_OK) goto done;
+    size_t kc = r.critical_segment < ns ? r.critical_segment : 0;
+    const fw_segment_result *s = &res[kc];
 
     double o[FWB_OUT_N] = {0};
-    o[FWB_OUT_M0] = s.response.m0;
-    o[FWB_OUT_M2] = s.response.m2;
-    o[FWB_OUT_M4] = s.response.m4;
-    o[FWB_OUT_SQUAT_M] = s.squat_m;
-    o[FWB_OUT_KC_M] = s.clearance_m;
-    o[FWB_OUT_BETA_M] = s.beta_m;
+    o[FWB_OUT_M0] = s->response.m0;
+    o[FWB_OUT_M2] = s->response.m2;
+    o[FWB_OUT_M4] = s->response.m4;
+    o[FWB_OUT_SQUAT_M] = s->squat_m;
+    o[FWB_OUT_KC_M] = s->clearance_m;
+    o[FWB_OUT_BETA_M] = s->beta_m;
     o[FWB_OUT_P_TOUCH] = r.p_touch;
     o[FWB_OUT_ALLOWED] = r.allowed ? 1.0 : 0.0;
     o[FWB_OUT_MARGIN_M] = r.min_margin_m;
-    o[FWB_OUT_SIGNIFICANT_M] = s.response.significant_m;
+    o[FWB_OUT_SIGNIFICANT_M] = s->response.significant_m;
     o[FWB_OUT_RESONANCE_SHARE] = r.resonance_share;
     o[FWB_OUT_WAVE_ENERGY_OUTSIDE] = r.wave_energy_outside;
-    o[FWB_OUT_WATER_DEPTH_M] = s.water_depth_m;
+    o[FWB_OUT_WATER_DEPTH_M] = s->water_depth_m;
     o[FWB_OUT_DURATION_S] = r.duration_s;
-    o[FWB_OUT_TZ_ENCOUNTER_S] = s.response.tz_e_s;
+    o[FWB_OUT_TZ_ENCOUNTER_S] = s->response.tz_e_s;
     o[FWB_OUT_HAVE_EXTREME] = r.have_extreme ? 1.0 : 0.0;
     o[FWB_OUT_EXTREME_M] = r.have_extreme ? r.extreme.eta_bar_m : 0.0;
     o[FWB_OUT_PENETRATION_M] = r.have_extreme ? r.penetration_m : 0.0;
-    o[FWB_OUT_SQUAT_VALID] = s.squat.valid ? 1.0 : 0.0;
-    o[FWB_OUT_BLOCKAGE] = s.squat.blockage;
+    o[FWB_OUT_SQUAT_VALID] = s->squat.valid ? 1.0 : 0.0;
+    o[FWB_OUT_BLOCKAGE] = s->squat.blockage;
+    o[FWB_OUT_CRITICAL_SEGMENT] = (double)kc;
 
     if (omega_e || hz || sr) {
-        const fw_transit_tf *tf = fw_transit_segment_tf(t, 0);
+        const fw_transit_tf *tf = fw_transit_segment_tf(t, kc);
         if (!tf) {
             rc = fw_error_set(err, FW_EDOMAIN, "", "no transfer function prepared");
             goto done;
@@ -350,12 +401,103 @@ int fwb_transit(const double *in, int nin, double *out, int nout, double *omega,
     }
     if (s_wave) fw_spectrum_eval_n(&sea, w, s_wave, nn);
     if (omega) memcpy(omega, w, nn * sizeof *w);
+    if (seg_out)
+        for (size_t i = 0; i < ns; i++) {
+            double *q = seg_out + i * FWB_SEGOUT_N;
+            q[FWB_SEGOUT_WATER_DEPTH_M] = res[i].water_depth_m;
+            q[FWB_SEGOUT_SQUAT_M] = res[i].squat_m;
+            q[FWB_SEGOUT_KC_M] = res[i].clearance_m;
+            q[FWB_SEGOUT_BETA_M] = res[i].beta_m;
+            q[FWB_SEGOUT_P_TOUCH] = res[i].p_touch;
+            q[FWB_SEGOUT_MARGIN_M] = res[i].margin_m;
+            q[FWB_SEGOUT_ALLOWED] = res[i].allowed ? 1.0 : 0.0;
+        }
     memcpy(out, o, sizeof o);
     rc = FW_OK;
 done:
     fw_transit_free(t);
     fw_rao_source_free(src);
+    free(segs);
+    free(res);
     free(w);
     free(srb);
     return rc;
+}
+
+/* One transit of a single-segment channel (the segment from in[FWB_IN_SEG_*]);
+ * otherwise as fwb_transit_channel. */
+FWB_API int fwb_transit(const double *in, int nin, double *out, int nout, double *omega, double *omega_e, double *hz,
+                        double *s_wave, double *sr, fw_error *err);
+int fwb_transit(const double *in, int nin, double *out, int nout, double *omega, double *omega_e, double *hz,
+                double *s_wave, double *sr, fw_error *err)
+{
+    fw_error_clear(err);
+    if (!in || nin < FWB_IN_REQUIRED || nin > FWB_IN_N)
+        return fw_error_set(err, FW_EINVAL, "", "the transit input needs %d..%d values, got %d", (int)FWB_IN_REQUIRED,
+                            (int)FWB_IN_N, nin);
+    double v[FWB_IN_N] = {0};
+    memcpy(v, in, (size_t)nin * sizeof *in);
+    double g[FWB_SEG_N] = {v[FWB_IN_SEG_LENGTH_M], v[FWB_IN_SEG_DEPTH_BELOW_DATUM_M], v[FWB_IN_SEG_BOTTOM_WIDTH_M],
+                           v[FWB_IN_SEG_SIDE_SLOPE], v[FWB_IN_SEG_TRENCH_HEIGHT_M]};
+    return fwb_transit_channel(v, FWB_IN_N, g, 1, out, nout, NULL, omega, omega_e, hz, s_wave, sr, err);
+}
+
+/* ---- (3) guideline depth figures ------------------------------------------ */
+
+/* Values fwb_guideline_depth writes. */
+enum fwb_gl {
+    FWB_GL_PIANC_DEPTH_RATIO = 0, /* PIANC 1997 lumped depth/draft ratio (1.1 / 1.3 / 1.5 by Hs), NaN if none */
+    FWB_GL_USACE_FACTOR,          /* USACE wave allowance / Hs (1.2, 0.5 for a shallow draft) */
+    FWB_GL_N
+};
+FWB_API int fwb_guideline_count(void);
+int fwb_guideline_count(void)
+{
+    return FWB_GL_N;
+}
+
+/* The PIANC lumped depth/draft ratio and the USACE wave-allowance factor for a
+ * ship (lpp, beam, draft, speed in knots) in an outer (0) or inner (1) channel
+ * at significant wave height hs_m, with the default guideline tables: the same
+ * figures as `fairway policy` (pianc_depth_ratio, usace_allowance_m / hs_m),
+ * from fw_gl_depth (docs/guidelines.md, docs/policy.md). out[FWB_GL_N];
+ * a NaN figure is written as -1. */
+FWB_API int fwb_guideline_depth(double lpp_m, double beam_m, double draft_m, double speed_kn, int channel_type,
+                                double hs_m, double *out, fw_error *err);
+int fwb_guideline_depth(double lpp_m, double beam_m, double draft_m, double speed_kn, int channel_type, double hs_m,
+                        double *out, fw_error *err)
+{
+    fw_error_clear(err);
+    if (!out) return fw_error_set(err, FW_EINVAL, "", "no output array");
+    if (channel_type != 0 && channel_type != 1)
+        return fw_error_set(err, FW_EINVAL, "channel_type", "expected 0 (outer) or 1 (inner), got %d", channel_type);
+    if (!(hs_m > 0.0) || !isfinite(hs_m)) return fw_error_set(err, FW_EINVAL, "hs_m", "must be > 0 m, got %g", hs_m);
+    fw_gl_case gc;
+    fw_gl_case_init(&gc);
+    gc.ship.length_m = lpp_m;
+    gc.ship.beam_m = beam_m;
+    gc.ship.draft_m = draft_m;
+    gc.ship.speed_kn = speed_kn > 0.0 ? speed_kn : 1.0; /* as fw_policy_compute: the depth rules do not use it */
+    gc.channel.type = channel_type ? FW_GL_INNER : FW_GL_OUTER;
+    gc.env.cross_wind_kn = 0.0;
+    gc.env.hs_m = hs_m;
+    gc.depth.squat_m = 0.0;
+    gc.depth.wave_response_m = 0.0;
+    gc.depth.usace_other_m = 0.0;
+    fw_gl_result *r = malloc(sizeof *r);
+    if (!r) return fw_error_set(err, FW_ENOMEM, "", "out of memory");
+    double pianc = NAN, usace = NAN;
+    int rc = fw_gl_depth(NULL, &gc, FW_GL_PIANC1997, r, err);
+    if (rc == FW_OK) {
+        pianc = r->has_lumped ? r->lumped_ratio : NAN;
+        rc = fw_gl_depth(NULL, &gc, FW_GL_USACE, r, err);
+    }
+    if (rc == FW_OK)
+        for (size_t i = 0; i < r->nitems; i++)
+            if (strcmp(r->items[i].key, "waves") == 0) usace = r->items[i].value_m / hs_m;
+    free(r);
+    if (rc != FW_OK) return rc;
+    out[FWB_GL_PIANC_DEPTH_RATIO] = isfinite(pianc) ? pianc : -1.0;
+    out[FWB_GL_USACE_FACTOR] = isfinite(usace) ? usace : -1.0;
+    return FW_OK;
 }

@@ -184,3 +184,79 @@ test('memory growth: large grids, repeated calls, results stay valid', async () 
     assert.equal(a.p_touch_transit, b.p_touch_transit);
     assert.equal(a.m0, b.m0);
 });
+
+/* The whole Cam Pha channel (three segments), as the what-if panel of the report calls it. */
+const channelVariants = [
+    ['design sea state', {}],
+    ['Hs 2 m, Tz 14 s (P(touch) representable)', { sea: { hs_m: 2.0, tz_s: 14 } }],
+    ['Hs 1 m, Tz 12 s, 6 kn, 150 deg, low water', { sea: { hs_m: 1.0, tz_s: 12, heading_deg: 150 }, transit: { speed_kn: 6 }, water_level_m: 0.8 }]
+];
+for (const [label, over] of channelVariants) {
+    test(`transit of the three-segment channel (${label}) matches fairway ukc`, async () => {
+        const f = await fairway();
+        const c = fixture('campha_bulk65k.json');
+        Object.assign(c.sea, over.sea || {});
+        Object.assign(c.transit, over.transit || {});
+        if (over.water_level_m !== undefined) c.water_level_m = over.water_level_m;
+        const file = tmpCase(c);
+        try {
+            const want = native(['ukc', file]);
+            const got = f.transit({
+                ship: c.ship, segments: c.channel.segments, water_level_m: c.water_level_m, speed_kn: c.transit.speed_kn,
+                heading_deg: c.sea.heading_deg, hs_m: c.sea.hs_m, tz_s: c.sea.tz_s, alpha: c.criterion.alpha, arrays: true
+            });
+            assert.equal(got.ok, true, JSON.stringify(got));
+            assert.equal(got.critical_segment, want.critical_segment);
+            for (const k of ['m0', 'm2', 'm4', 'squat_m', 'ukc_available_m', 'ukc_required_m', 'margin_m', 'significant_motion_m', 'duration_s'])
+                close(`channel ${k}`, got[k], want[k]);
+            close('channel p_touch_transit', got.p_touch_transit, want.p_touch_transit, 1e-300);
+            assert.equal(got.allowed, want.allowed);
+            assert.equal(got.segments.length, want.segments.length);
+            want.segments.forEach((s, i) => {
+                for (const k of ['water_depth_m', 'squat_m', 'ukc_available_m', 'ukc_required_m', 'margin_m'])
+                    close(`channel segments[].${k}`, got.segments[i][k], s[k]);
+                close('channel segments[].p_touch', got.segments[i].p_touch, s.p_touch, 1e-300);
+                assert.equal(got.segments[i].allowed, s.allowed);
+            });
+            assert.equal(got.rao_m_per_m.length, 300);
+            assertNoNaN(got);
+        } finally {
+            fs.rmSync(path.dirname(file), { recursive: true, force: true });
+        }
+    });
+}
+
+test('guideline depth figures match fairway policy (pianc_depth_ratio, usace_allowance_m)', async () => {
+    const f = await fairway();
+    const c = fixture('campha_bulk65k.json');
+    c.policy = { hs_m: [0.5, 1.0, 1.5, 2.5, 3.5], tz_s: [8] };
+    const file = tmpCase(c);
+    try {
+        const want = native(['policy', file]);
+        for (const cell of want.cells) {
+            const g = f.guideline({ ship: c.ship, speed_kn: c.transit.speed_kn, hs_m: cell.hs_m, channel_type: 'outer' });
+            assert.equal(g.ok, true, JSON.stringify(g));
+            close('guideline pianc_depth_ratio', g.pianc_depth_ratio, cell.pianc_depth_ratio);
+            close('guideline usace_allowance_m', g.usace_allowance_m, cell.usace_allowance_m);
+        }
+    } finally {
+        fs.rmSync(path.dirname(file), { recursive: true, force: true });
+    }
+    const bad = f.guideline({ ship: c.ship, speed_kn: 10, hs_m: -1 });
+    assert.equal(bad.ok, false);
+    assert.equal(bad.field, 'hs_m');
+    const bad2 = f.guideline({ ship: c.ship, speed_kn: 10, hs_m: 1, channel_type: 'middle' });
+    assert.equal(bad2.field, 'channel_type');
+});
+
+test('bad input: a segment of the channel is named', async () => {
+    const f = await fairway();
+    const c = fixture('campha_bulk65k.json');
+    const segs = c.channel.segments.map((s) => ({ ...s }));
+    segs[2].bottom_width_m = -5;
+    const r = f.transit({ ship: c.ship, segments: segs, water_level_m: 2.3, speed_kn: 10, heading_deg: 180, hs_m: 1.5, tz_s: 7, alpha: 3e-5 });
+    assert.equal(r.ok, false);
+    assert.match(r.field, /segments\[2\]/);
+    assertNoNaN(r);
+    assert.equal(f.transit({ ship: c.ship, segments: [], water_level_m: 2.3, speed_kn: 10, heading_deg: 180, hs_m: 1.5, tz_s: 7, alpha: 3e-5 }).field, 'segments');
+});
