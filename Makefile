@@ -46,6 +46,10 @@ BENCH_SRC := $(wildcard bench/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/%)
 HEADERS  := $(wildcard core/include/*.h core/include/fairway/*.h core/*.h)
 
+# The report's page sources, embedded into the CLI as C byte arrays (tools/embed.sh).
+WEB_SRC  := web/index.html web/report.css web/report.js wasm/api.js
+WEB_OBJ  := $(BUILD)/gen/web_assets.o
+
 LIB := $(BUILD)/libfairway.a
 BIN := $(BUILD)/fairway
 
@@ -80,8 +84,15 @@ $(LIB): $(CORE_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-$(BIN): $(CLI_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(LIB) -lcjson -lpng16 $(LDLIBS_CORE) -pthread
+$(BUILD)/gen/web_assets.c: $(WEB_SRC) tools/embed.sh | $(BUILD)
+	@mkdir -p $(dir $@)
+	sh tools/embed.sh $(WEB_SRC) > $@.tmp && mv $@.tmp $@
+
+$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/web_assets.h
+	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -c $< -o $@
+
+$(BIN): $(CLI_OBJ) $(WEB_OBJ) $(LIB)
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(WEB_OBJ) $(LIB) -lcjson -lpng16 $(LDLIBS_CORE) -pthread
 
 # Unit tests: every tests/unit/test_NAME.c defines `Suite *NAME_suite(void)`.
 # (rewritten only when the list of suites changes, so EXCLUDE= takes effect)
@@ -126,7 +137,14 @@ check-wasm: wasm $(BIN)
 	@echo "== wasm/native parity tests =="
 	FAIRWAY=$(abspath $(BIN)) node --test tests/wasm/
 
-.PHONY: wasm check-wasm
+## check-browser: the report of fixtures/report/campha_project.json in headless Chromium (playwright-core)
+check-browser: wasm $(BIN)
+	@echo "== browser test of the report (headless Chromium) =="
+	sh tools/browser_deps.sh
+	FAIRWAY=$(abspath $(BIN)) FAIRWAY_WASM=$(abspath build/wasm/fairway.js) REPORT_OUT=$(abspath $(BUILD)/report-test) \
+	    node --test tests/browser/
+
+.PHONY: wasm check-wasm check-browser
 
 ## check-clang: compile the core with clang, warnings as errors
 check-clang:
@@ -146,6 +164,7 @@ test: deps
 	$(MAKE) --no-print-directory FFT=fftw SAN=1 WERROR=-Werror check-cli
 	$(MAKE) --no-print-directory FFT=fftw WERROR=-Werror check-chart
 	$(MAKE) --no-print-directory FFT=fftw check-wasm
+	$(MAKE) --no-print-directory FFT=fftw check-browser
 	@echo "make test: all passed"
 
 $(BUILD)/bench_%: bench/bench_%.c $(LIB) $(HEADERS) $(wildcard bench/*.h)
@@ -159,9 +178,10 @@ bench-run: $(BENCH_BIN) $(BIN)
 	@for b in $(BENCH_BIN); do echo "== $$b"; ./$$b || exit 1; done
 	@echo "== tools/bench_optimize.sh"; sh tools/bench_optimize.sh $(BIN)
 
-## demo: build and run the main job on the embedded default case
+## demo: build and run the main job on the embedded default case, and write the Cam Pha report (needs wasm)
 demo: deps
 	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory wasm
 	@sh tools/demo.sh $(BIN)
 
 ## install: install binary, headers, static library and fairway.pc under PREFIX

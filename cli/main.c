@@ -5,6 +5,7 @@
 #include "cli.h"
 #include "chart_cmds.h"
 #include "guideline_cmds.h"
+#include "report_cmds.h"
 #include "simulate_cmds.h"
 
 static const char main_help[] =
@@ -24,6 +25,7 @@ static const char main_help[] =
     "  chart KIND CASE.json -o F  chart of a case (spectrum, ptouch) as PNG or SVG\n"
     "  guideline CASE.json     channel width and depth: PIANC 1997, USACE, Thoresen, Vietnam\n"
     "  criterion ...           safety criterion: lifetime probability <-> per transit (Poisson)\n"
+    "  report PROJECT.json -o DIR  static HTML report with a what-if panel (WebAssembly)\n"
     "\n"
     "options:\n"
     "  -h, --help      this help\n"
@@ -49,6 +51,7 @@ static const struct command commands[] = {
     {"chart", cmd_chart},
     {"guideline", cmd_guideline},
     {"criterion", cmd_criterion},
+    {"report", cmd_report},
 };
 
 int main(int argc, char **argv)

@@ -5,7 +5,9 @@
 #  2. the Cam Pha outer channel and the 65,000 DWT bulk carrier of thesis Table 5.1
 #     (fixtures/cases/campha_bulk65k.json): the grounding risk of one transit and
 #     the entrance policy over Hs x Tz, with charts;
-#  3. the lifetime simulation grid of Table 6.4 (fixtures/campha/case.json) and its optimum.
+#  3. the lifetime simulation grid of Table 6.4 (fixtures/campha/case.json) and its optimum;
+#  4. the static HTML report of the Cam Pha project (fixtures/report/campha_project.json) with
+#     its WebAssembly what-if panel (needs build/wasm/fairway.js: `make demo` runs `make wasm`).
 set -eu
 BIN=$1
 CASE=fixtures/cases/default.json
@@ -44,4 +46,10 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
                for (k in best) { split(k, p, " "); printf "  %8s %10s %10s %14.1f %14.0f\n", p[1], p[2], bed[k], wait[k], best[k] } }' \
     "$OUTDIR/optimize.csv" | sort -k1,1n -k2,2n
 echo
-echo "outputs in $OUTDIR/: spectrum.json records.csv psd.json ukc.json optimize.json optimize.csv spectrum.png ptouch.png"
+echo "== 5. the Cam Pha report: fairway report fixtures/report/campha_project.json -o $OUTDIR/report"
+WASM=${FAIRWAY_WASM:-build/wasm/fairway.js}
+"$BIN" report fixtures/report/campha_project.json -o "$OUTDIR/report" --wasm "$WASM" --quiet 2>/dev/null
+echo "  $OUTDIR/report/index.html ($(wc -c < "$OUTDIR/report/index.html") bytes, self-contained), results.json, charts/"
+echo
+echo "outputs in $OUTDIR/: spectrum.json records.csv psd.json ukc.json optimize.json optimize.csv spectrum.png ptouch.png report/"
+echo "open the report: file://$(pwd)/$OUTDIR/report/index.html"

@@ -1,0 +1,690 @@
+/* fairway report PROJECT.json -o DIR — the static HTML report of a project (docs/report.md). */
+#include "cli.h"
+#include "chart_cmds.h"
+#include "guideline_cmds.h"
+#include "report_cmds.h"
+#include "simulate_cmds.h"
+#include "web_assets.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static const char report_help[] =
+    "usage: fairway report PROJECT.json -o DIR [--replications N] [--threads T]\n"
+    "                      [--wasm FILE | --no-whatif] [--no-simulation] [--quiet]\n"
+    "\n"
+    "Write the static HTML report of a project: DIR/index.html (self-contained:\n"
+    "CSS, JavaScript, the WebAssembly what-if module and the charts are inline,\n"
+    "so the page opens from file:// with no server and no network), DIR/results.json\n"
+    "(every number the page shows) and DIR/charts/*.png and *.svg.\n"
+    "\n"
+    "PROJECT.json names (a path relative to it) or embeds (an object) the case\n"
+    "files: {\"title\", \"note\", \"transit\" (required: a case of fairway ukc),\n"
+    "\"policy\" (a case of fairway policy; default the transit case), \"guideline\"\n"
+    "(a case of fairway guideline), \"simulation\" (a case of fairway optimize),\n"
+    "\"simulation_options\": {\"replications\", \"threads\"}}. See docs/formats.md\n"
+    "(Report project) and docs/report.md.\n"
+    "\n"
+    "The page has the project (ship, channel, climate, tide, criteria), the\n"
+    "guideline comparison, the single-transit risk at the design condition, the\n"
+    "entrance policy, the lifetime simulation with costs and optimum, a what-if\n"
+    "panel computed in the browser by the same core (WebAssembly), and the\n"
+    "methods, assumptions and warnings with their thesis equations.\n"
+    "\n"
+    "The output is built in a temporary directory beside DIR and renamed: no\n"
+    "partial output on error. An existing DIR is replaced only if it is empty or\n"
+    "an earlier fairway report.\n"
+    "\n"
+    "options:\n"
+    "  -o DIR            output directory (required)\n"
+    "  --replications N  replications per simulation scenario (default: the\n"
+    "                    project's simulation_options, else the case's)\n"
+    "  --threads T       simulation worker threads (default: the project's, else 1)\n"
+    "  --wasm FILE       the single-file WebAssembly module of `make wasm`\n"
+    "                    (default: $FAIRWAY_WASM, else build/wasm/fairway.js)\n"
+    "  --no-whatif       leave the WebAssembly module and the what-if panel out\n"
+    "                    (for a machine without `make wasm`)\n"
+    "  --no-simulation   skip the lifetime simulation even if the project has one\n"
+    "  --quiet           no progress lines on stderr\n"
+    "  -h, --help        this help\n";
+
+/* ------------------------------------------------------------ text buffer */
+
+typedef struct rbuf {
+    char *s;
+    size_t n, cap;
+    int oom;
+} rbuf;
+
+static void rb_put(rbuf *b, const char *s, size_t n)
+{
+    if (b->oom) return;
+    if (b->n + n + 1 > b->cap) {
+        size_t cap = b->cap ? b->cap : 4096;
+        while (cap < b->n + n + 1) cap *= 2;
+        char *p = realloc(b->s, cap);
+        if (!p) { b->oom = 1; return; }
+        b->s = p;
+        b->cap = cap;
+    }
+    memcpy(b->s + b->n, s, n);
+    b->n += n;
+    b->s[b->n] = '\0';
+}
+
+static void rb_str(rbuf *b, const char *s)
+{
+    rb_put(b, s, strlen(s));
+}
+
+/* Text safe inside an HTML element or attribute. */
+static void rb_html(rbuf *b, const char *s)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '<': rb_str(b, "&lt;"); break;
+        case '>': rb_str(b, "&gt;"); break;
+        case '&': rb_str(b, "&amp;"); break;
+        case '"': rb_str(b, "&quot;"); break;
+        case '\'': rb_str(b, "&#39;"); break;
+        default: rb_put(b, s, 1);
+        }
+    }
+}
+
+/* Text safe inside a <script> element: no "</" (so no "</script>") and no "<!--". */
+static void rb_script(rbuf *b, const char *s, size_t n)
+{
+    size_t from = 0;
+    for (size_t i = 0; i + 1 < n; i++)
+        if (s[i] == '<' && (s[i + 1] == '/' || s[i + 1] == '!')) {
+            rb_put(b, s + from, i - from);
+            rb_str(b, "<\\");
+            from = i + 1;
+        }
+    rb_put(b, s + from, n - from);
+}
+
+/* Append text with every occurrence of `from` replaced by `to`. */
+static void rb_replace(rbuf *b, const char *text, const char *from, const char *to)
+{
+    size_t n = strlen(from);
+    const char *s = text, *q;
+    while ((q = strstr(s, from))) {
+        rb_put(b, s, (size_t)(q - s));
+        rb_str(b, to);
+        s = q + n;
+    }
+    rb_str(b, s);
+}
+
+/* JSON safe inside a <script> element: '<' (only ever inside strings) as \u003c. */
+static void rb_json(rbuf *b, const char *s)
+{
+    const char *from = s;
+    for (; *s; s++)
+        if (*s == '<') {
+            rb_put(b, from, (size_t)(s - from));
+            rb_str(b, "\\u003c");
+            from = s + 1;
+        }
+    rb_put(b, from, (size_t)(s - from));
+}
+
+/* ------------------------------------------------------------ files */
+
+static char *path_join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p) snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+/* The directory part of a path ("." if none). */
+static char *dir_of(const char *path)
+{
+    const char *s = strrchr(path, '/');
+    if (!s) return strdup(".");
+    if (s == path) return strdup("/");
+    char *d = malloc((size_t)(s - path) + 1);
+    if (d) { memcpy(d, path, (size_t)(s - path)); d[s - path] = '\0'; }
+    return d;
+}
+
+/* Remove a directory tree made by this command (plain files and directories). */
+static void rm_tree(const char *path)
+{
+    DIR *d = opendir(path);
+    if (d) {
+        struct dirent *e;
+        while ((e = readdir(d))) {
+            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+            char *p = path_join(path, e->d_name);
+            if (!p) continue;
+            struct stat st;
+            if (lstat(p, &st) == 0 && S_ISDIR(st.st_mode)) rm_tree(p);
+            else unlink(p);
+            free(p);
+        }
+        closedir(d);
+    }
+    rmdir(path);
+}
+
+static int write_text(const char *path, const char *text, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) { cli_error("%s: cannot create: %s", path, strerror(errno)); return EXIT_COMPUTE; }
+    int bad = fwrite(text, 1, n, f) != n;
+    bad |= fclose(f) != 0;
+    if (bad) { cli_error("%s: write error: %s", path, strerror(errno)); return EXIT_COMPUTE; }
+    return 0;
+}
+
+/* ------------------------------------------------------------ project */
+
+enum { SRC_TRANSIT = 0, SRC_POLICY, SRC_GUIDELINE, SRC_SIMULATION, SRC_N };
+static const char *const src_key[SRC_N] = {"transit", "policy", "guideline", "simulation"};
+
+typedef struct project {
+    const char *file;
+    cJSON *root;
+    const char *title, *note;
+    char *path[SRC_N];   /* the case file of each source (NULL: none) */
+    int embedded[SRC_N]; /* the object was written by us into the work dir */
+    size_t replications; /* 0 = the case's */
+    size_t threads;
+} project;
+
+static void project_free(project *p)
+{
+    cJSON_Delete(p->root);
+    for (int i = 0; i < SRC_N; i++) free(p->path[i]);
+}
+
+/* Resolve one source: a path relative to the project file, or an embedded object written to work/inputs. */
+static int project_source(project *p, int k, const char *work)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(p->root, src_key[k]);
+    if (!v || cJSON_IsNull(v)) {
+        if (k == SRC_TRANSIT) { cli_error("%s: transit: missing (a transit case file or object is required)", p->file); return EXIT_USAGE; }
+        return 0;
+    }
+    if (cJSON_IsString(v)) {
+        const char *s = v->valuestring;
+        if (!s[0]) { cli_error("%s: %s: empty file name", p->file, src_key[k]); return EXIT_USAGE; }
+        if (s[0] == '/') p->path[k] = strdup(s);
+        else {
+            char *d = dir_of(p->file);
+            p->path[k] = d ? path_join(d, s) : NULL;
+            free(d);
+        }
+        if (!p->path[k]) { cli_error("out of memory"); return EXIT_COMPUTE; }
+        if (access(p->path[k], R_OK) != 0) {
+            cli_error("%s: %s: cannot read '%s': %s", p->file, src_key[k], p->path[k], strerror(errno));
+            return EXIT_USAGE;
+        }
+        return 0;
+    }
+    if (cJSON_IsObject(v)) {
+        if (!work) return 0; /* checked only: written once the work directory exists */
+        char name[64];
+        snprintf(name, sizeof name, "inputs/%s.json", src_key[k]);
+        p->path[k] = path_join(work, name);
+        char *text = cJSON_Print(v);
+        if (!p->path[k] || !text) { free(text); cli_error("out of memory"); return EXIT_COMPUTE; }
+        int rc = write_text(p->path[k], text, strlen(text));
+        free(text);
+        p->embedded[k] = 1;
+        return rc;
+    }
+    cli_error("%s: %s: expected a file name (string) or an embedded case (object)", p->file, src_key[k]);
+    return EXIT_USAGE;
+}
+
+static int project_load(const char *file, project *p)
+{
+    memset(p, 0, sizeof *p);
+    p->file = file;
+    p->root = cli_load_json(file);
+    if (!p->root) return EXIT_USAGE;
+    if (!cJSON_IsObject(p->root)) { cli_error("%s: expected a JSON object", file); return EXIT_USAGE; }
+    static const char *const keys[] = {"title", "note", "transit", "policy", "guideline", "simulation",
+                                       "simulation_options", NULL};
+    int rc = cli_check_keys(file, p->root, "", keys);
+    if (!rc) rc = cli_get_string(file, p->root, "", "title", 0, &p->title);
+    if (!rc) rc = cli_get_string(file, p->root, "", "note", 0, &p->note);
+    const cJSON *so = NULL;
+    if (!rc) rc = cli_get_object(file, p->root, "", "simulation_options", 0, &so);
+    if (!rc && so) {
+        static const char *const skeys[] = {"replications", "threads", NULL};
+        rc = cli_check_keys(file, so, "simulation_options", skeys);
+        if (!rc) rc = cli_get_count(file, so, "simulation_options", "replications", 0, 1, 100000, &p->replications, NULL);
+        if (!rc) rc = cli_get_count(file, so, "simulation_options", "threads", 0, 1, 64, &p->threads, NULL);
+    }
+    for (int k = 0; k < SRC_N && !rc; k++) rc = project_source(p, k, NULL);
+    if (!rc && !p->title) p->title = "fairway report";
+    return rc;
+}
+
+/* ------------------------------------------------------------ charts */
+
+/* One line per chart: kind of `fairway chart`, the source case, the page section, the caption.
+ * More kinds (simulation, guideline) are added here. */
+typedef struct chart_spec {
+    const char *kind;
+    int source;
+    const char *section;
+    const char *caption;
+    int zoom_beta; /* ptouch: sweep kc from 0 to about 3 beta when beta is small against kc */
+} chart_spec;
+
+static const chart_spec charts[] = {
+    {"spectrum", SRC_TRANSIT, "transit", "Wave spectrum of the design sea state (modified Pierson-Moskowitz, Eq. 5.38)", 0},
+    {"response", SRC_TRANSIT, "transit", "Wave spectrum and response spectrum |H_z|^2 S of the critical point (Eq. 5.4-5.7)", 0},
+    {"ptouch", SRC_TRANSIT, "transit", "P(touch) of the critical segment against the clearance (Eq. 5.24-5.25, 6.4-6.6)", 1},
+    {"policy", SRC_POLICY, "policy", "Entrance policy over Hs x Tz (Ch. 5.4.1, Table 5.2)", 0},
+    {"beta-hs", SRC_POLICY, "policy", "Minimum safe clearance beta / Hs against Tz (Fig. 5.16)", 0},
+    {"depth-ratio", SRC_POLICY, "policy", "Required water depth / draft against Tz (Fig. 5.15)", 0},
+};
+
+/* ------------------------------------------------------------ the command */
+
+static int run(int (*fn)(int, char **), int argc, const char **argv)
+{
+    return fn(argc, (char **)argv);
+}
+
+/* Load a JSON output of a sub-command and attach it to results under key. */
+static int attach_json(cJSON *results, const char *key, const char *path)
+{
+    cJSON *j = cli_load_json(path);
+    if (!j) return EXIT_COMPUTE;
+    cJSON_AddItemToObject(results, key, j);
+    return 0;
+}
+
+/* The simulation case's tide and waves files (relative to the case), for the project section. */
+static void attach_climate(cJSON *results, const char *simfile)
+{
+    cJSON *sc = cJSON_GetObjectItemCaseSensitive(results, "simulation_case");
+    if (!sc) return;
+    static const char *const keys[] = {"tide", "waves"};
+    for (int i = 0; i < 2; i++) {
+        const cJSON *v = cJSON_GetObjectItemCaseSensitive(sc, keys[i]);
+        if (!cJSON_IsString(v)) continue;
+        char *d = dir_of(simfile), *p = NULL;
+        if (d) p = v->valuestring[0] == '/' ? strdup(v->valuestring) : path_join(d, v->valuestring);
+        free(d);
+        if (p) {
+            cJSON *j = cli_load_json(p);
+            if (j) cJSON_AddItemToObject(results, i ? "simulation_waves" : "simulation_tide", j);
+        }
+        free(p);
+    }
+}
+
+static void progress(int quiet, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void progress(int quiet, const char *fmt, ...)
+{
+    if (quiet) return;
+    va_list ap;
+    fputs("report: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+/* Substitute the placeholders {{NAME}} of the template. */
+static int build_page(rbuf *b, const project *p, const char *results_json, const rbuf *figures, const char *wasm,
+                      size_t wasm_n)
+{
+    const char *t = (const char *)fw_web_index_html;
+    size_t n = fw_web_index_html_len;
+    size_t i = 0;
+    while (i < n) {
+        const char *o = strstr(t + i, "{{");
+        if (!o || (size_t)(o - t) >= n) { rb_put(b, t + i, n - i); break; }
+        rb_put(b, t + i, (size_t)(o - t) - i);
+        const char *c = strstr(o, "}}");
+        if (!c) { cli_error("web/index.html: unterminated placeholder"); return EXIT_COMPUTE; }
+        size_t k = (size_t)(c - o - 2);
+        const char *name = o + 2;
+        if (k == 5 && !strncmp(name, "TITLE", 5)) rb_html(b, p->title);
+        else if (k == 3 && !strncmp(name, "CSS", 3)) rb_put(b, (const char *)fw_web_report_css, fw_web_report_css_len);
+        else if (k == 7 && !strncmp(name, "RESULTS", 7)) rb_json(b, results_json);
+        else if (k == 6 && !strncmp(name, "CHARTS", 6)) rb_put(b, figures->s ? figures->s : "", figures->n);
+        else if (k == 4 && !strncmp(name, "WASM", 4)) rb_script(b, wasm, wasm_n);
+        else if (k == 3 && !strncmp(name, "API", 3)) rb_script(b, (const char *)fw_web_api_js, fw_web_api_js_len);
+        else if (k == 2 && !strncmp(name, "JS", 2)) rb_script(b, (const char *)fw_web_report_js, fw_web_report_js_len);
+        else { cli_error("web/index.html: unknown placeholder {{%.*s}}", (int)k, name); return EXIT_COMPUTE; }
+        i = (size_t)(c - t) + 2;
+    }
+    if (b->oom) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    return 0;
+}
+
+/* Replace DIR by the finished work directory. */
+static int install_dir(const char *work, const char *out)
+{
+    struct stat st;
+    if (stat(out, &st) != 0) {
+        if (rename(work, out) != 0) { cli_error("-o: cannot create '%s': %s", out, strerror(errno)); return EXIT_COMPUTE; }
+        return 0;
+    }
+    size_t n = strlen(out) + 16;
+    char *old = malloc(n);
+    if (!old) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    snprintf(old, n, "%s.oldXXXXXX", out);
+    if (!mkdtemp(old) || rmdir(old) != 0 || rename(out, old) != 0) {
+        cli_error("-o: cannot replace '%s': %s", out, strerror(errno));
+        free(old);
+        return EXIT_COMPUTE;
+    }
+    if (rename(work, out) != 0) {
+        cli_error("-o: cannot create '%s': %s", out, strerror(errno));
+        rename(old, out);
+        free(old);
+        return EXIT_COMPUTE;
+    }
+    rm_tree(old);
+    free(old);
+    return 0;
+}
+
+/* An existing DIR must be a directory that is empty or holds an earlier report. */
+static int check_out(const char *out)
+{
+    struct stat st;
+    if (stat(out, &st) != 0) return 0;
+    if (!S_ISDIR(st.st_mode)) { cli_error("-o: '%s' exists and is not a directory", out); return EXIT_USAGE; }
+    char *m = path_join(out, ".fairway-report");
+    int ok = m && access(m, F_OK) == 0;
+    free(m);
+    if (ok) return 0;
+    DIR *d = opendir(out);
+    int empty = 1;
+    if (d) {
+        struct dirent *e;
+        while ((e = readdir(d)))
+            if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) { empty = 0; break; }
+        closedir(d);
+    }
+    if (!empty) {
+        cli_error("-o: '%s' is not empty and not a fairway report: refusing to replace it", out);
+        return EXIT_USAGE;
+    }
+    return 0;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    const char *in = NULL, *out = NULL, *wasm_file = NULL;
+    size_t reps = 0, threads = 0;
+    int quiet = 0, nosim = 0, nowhatif = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(report_help, stdout); return EXIT_OK; }
+        else if (!strcmp(a, "-o")) { if (!v) { cli_error("-o: missing directory name"); return EXIT_USAGE; } out = v; i++; }
+        else if (!strcmp(a, "--wasm")) { if (!v) { cli_error("--wasm: missing file name"); return EXIT_USAGE; } wasm_file = v; i++; }
+        else if (!strcmp(a, "--replications")) {
+            if (cli_parse_size(a, v, &reps)) return EXIT_USAGE;
+            if (reps < 1 || reps > 100000) { cli_error("--replications: must be in 1..100000, got %zu", reps); return EXIT_USAGE; }
+            i++;
+        } else if (!strcmp(a, "--threads")) {
+            if (cli_parse_size(a, v, &threads)) return EXIT_USAGE;
+            if (threads < 1 || threads > 64) { cli_error("--threads: must be in 1..64, got %zu", threads); return EXIT_USAGE; }
+            i++;
+        } else if (!strcmp(a, "--quiet")) quiet = 1;
+        else if (!strcmp(a, "--no-simulation")) nosim = 1;
+        else if (!strcmp(a, "--no-whatif")) nowhatif = 1;
+        else if (a[0] == '-' && a[1]) { cli_error("report: unknown option '%s' (see fairway report --help)", a); return EXIT_USAGE; }
+        else if (!in) in = a;
+        else { cli_error("report: more than one project file given ('%s')", a); return EXIT_USAGE; }
+    }
+    if (!in) { cli_error("report: missing PROJECT.json (see fairway report --help)"); return EXIT_USAGE; }
+    if (!out || !out[0]) { cli_error("-o: missing, give the output DIR"); return EXIT_USAGE; }
+
+    project p;
+    int rc = project_load(in, &p);
+    if (rc) { project_free(&p); return rc; }
+    if (nosim) { free(p.path[SRC_SIMULATION]); p.path[SRC_SIMULATION] = NULL; }
+    if (!reps) reps = p.replications;
+    if (!threads) threads = p.threads ? p.threads : 1;
+
+    if (nowhatif && wasm_file) { cli_error("--wasm: not with --no-whatif"); project_free(&p); return EXIT_USAGE; }
+    if (!wasm_file) wasm_file = getenv("FAIRWAY_WASM");
+    if (!wasm_file || !wasm_file[0]) wasm_file = "build/wasm/fairway.js";
+    if (!nowhatif && access(wasm_file, R_OK) != 0) {
+        cli_error("--wasm: cannot read the WebAssembly module '%s': %s (run `make wasm`, or give --wasm FILE)", wasm_file,
+                  strerror(errno));
+        project_free(&p);
+        return EXIT_USAGE;
+    }
+    if ((rc = check_out(out))) { project_free(&p); return rc; }
+
+    /* the work directory beside DIR */
+    size_t on = strlen(out);
+    while (on > 1 && out[on - 1] == '/') on--; /* no trailing slash before the suffix */
+    char *work = malloc(on + 16), *wdata = NULL, *wcharts = NULL, *winputs = NULL;
+    char *wasm = NULL;
+    size_t wasm_n = 0;
+    cJSON *results = NULL;
+    char *rjson = NULL;
+    rbuf figs = {0}, page = {0};
+    if (!work) { cli_error("out of memory"); project_free(&p); return EXIT_COMPUTE; }
+    snprintf(work, on + 16, "%.*s.fairway-tmp", (int)on, out);
+    {
+        /* a work directory left by an interrupted run is ours to remove (it has the marker) */
+        struct stat st;
+        char *mk = path_join(work, ".fairway-work");
+        if (mk && stat(work, &st) == 0) {
+            if (access(mk, F_OK) == 0) rm_tree(work);
+            else {
+                cli_error("-o: '%s' exists and is not a fairway work directory: remove it", work);
+                free(mk);
+                free(work);
+                project_free(&p);
+                return EXIT_USAGE;
+            }
+        }
+        if (!mk || mkdir(work, 0777) != 0 || write_text(mk, "", 0) != 0) {
+            if (mk) cli_error("-o: cannot create '%s': %s", work, strerror(errno));
+            else cli_error("out of memory");
+            if (mk) rm_tree(work);
+            free(mk);
+            free(work);
+            project_free(&p);
+            return EXIT_COMPUTE;
+        }
+        free(mk);
+    }
+    wdata = path_join(work, ".work");
+    wcharts = path_join(work, "charts");
+    winputs = path_join(work, "inputs");
+    if (!wdata || !wcharts || !winputs || mkdir(wdata, 0777) || mkdir(wcharts, 0777) || mkdir(winputs, 0777)) {
+        cli_error("%s: cannot create: %s", work, strerror(errno));
+        rc = EXIT_COMPUTE;
+        goto fail;
+    }
+    for (int k = 0; k < SRC_N && !rc; k++)
+        if (!p.path[k] && !(k == SRC_SIMULATION && nosim)) rc = project_source(&p, k, work);
+    if (rc) goto fail;
+    if (!p.path[SRC_POLICY]) {
+        p.path[SRC_POLICY] = strdup(p.path[SRC_TRANSIT]);
+        if (!p.path[SRC_POLICY]) { cli_error("out of memory"); rc = EXIT_COMPUTE; goto fail; }
+    }
+    if (nowhatif) {
+        wasm = strdup("/* fairway report --no-whatif: no WebAssembly module */");
+        wasm_n = wasm ? strlen(wasm) : 0;
+    } else {
+        wasm = cli_read_file(wasm_file, &wasm_n);
+    }
+    if (!wasm) { rc = EXIT_USAGE; goto fail; }
+
+    results = cJSON_CreateObject();
+    cJSON_AddStringToObject(results, "fairway_version", fw_version());
+    cJSON_AddBoolToObject(results, "whatif", !nowhatif);
+    {
+        cJSON *pj = cJSON_AddObjectToObject(results, "project");
+        cJSON_AddStringToObject(pj, "title", p.title);
+        if (p.note) cJSON_AddStringToObject(pj, "note", p.note);
+        cJSON_AddStringToObject(pj, "file", in);
+        cJSON *files = cJSON_AddObjectToObject(pj, "files");
+        for (int k = 0; k < SRC_N; k++)
+            if (p.path[k]) cJSON_AddStringToObject(files, src_key[k], p.embedded[k] ? "(embedded)" : p.path[k]);
+    }
+
+    /* the computations: the CLI's own commands, their JSON gathered into results.json */
+    char f_ukc[1024], f_pol[1024], f_gl[1024], f_opt[1024];
+    snprintf(f_ukc, sizeof f_ukc, "%s/ukc.json", wdata);
+    snprintf(f_pol, sizeof f_pol, "%s/policy.json", wdata);
+    snprintf(f_gl, sizeof f_gl, "%s/guideline.json", wdata);
+    snprintf(f_opt, sizeof f_opt, "%s/optimize.json", wdata);
+
+    progress(quiet, "single transit (fairway ukc %s)", p.path[SRC_TRANSIT]);
+    {
+        const char *a[] = {"ukc", p.path[SRC_TRANSIT], "-o", f_ukc};
+        if ((rc = run(cmd_ukc, 4, a))) goto fail;
+        if ((rc = attach_json(results, "transit_case", p.path[SRC_TRANSIT])) || (rc = attach_json(results, "ukc", f_ukc)))
+            goto fail;
+    }
+    progress(quiet, "entrance policy (fairway policy %s)", p.path[SRC_POLICY]);
+    {
+        const char *a[] = {"policy", p.path[SRC_POLICY], "-o", f_pol};
+        if ((rc = run(cmd_policy, 4, a)) || (rc = attach_json(results, "policy_case", p.path[SRC_POLICY])) ||
+            (rc = attach_json(results, "policy", f_pol)))
+            goto fail;
+    }
+    if (p.path[SRC_GUIDELINE]) {
+        progress(quiet, "guidelines (fairway guideline %s)", p.path[SRC_GUIDELINE]);
+        const char *a[] = {"guideline", p.path[SRC_GUIDELINE], "-o", f_gl};
+        if ((rc = run(cmd_guideline, 4, a))) goto fail;
+        if ((rc = attach_json(results, "guideline_case", p.path[SRC_GUIDELINE])) || (rc = attach_json(results, "guideline", f_gl)))
+            goto fail;
+    }
+    if (p.path[SRC_SIMULATION]) {
+        char sreps[32], sthr[32];
+        snprintf(sthr, sizeof sthr, "%zu", threads);
+        snprintf(sreps, sizeof sreps, "%zu", reps);
+        progress(quiet, "lifetime simulation (fairway optimize %s, %s replications, %zu threads)", p.path[SRC_SIMULATION],
+                 reps ? sreps : "the case's", threads);
+        const char *a[] = {"optimize", p.path[SRC_SIMULATION], "-o", f_opt, "--quiet", "--threads", sthr, "--replications", sreps};
+        if ((rc = run(cmd_optimize, reps ? 9 : 7, a))) goto fail;
+        if ((rc = attach_json(results, "simulation_case", p.path[SRC_SIMULATION])) || (rc = attach_json(results, "optimize", f_opt)))
+            goto fail;
+        attach_climate(results, p.path[SRC_SIMULATION]);
+    }
+
+    /* charts: SVG inline in the page, PNG and SVG files */
+    progress(quiet, "charts");
+    {
+        cJSON *cl = cJSON_AddArrayToObject(results, "charts");
+        for (size_t i = 0; i < sizeof charts / sizeof charts[0]; i++) {
+            const chart_spec *c = &charts[i];
+            if (!p.path[c->source]) continue;
+            char svg[1024], png[1024];
+            snprintf(svg, sizeof svg, "%s/%s.svg", wcharts, c->kind);
+            snprintf(png, sizeof png, "%s/%s.png", wcharts, c->kind);
+            char kcmax[32] = "", caption[512];
+            snprintf(caption, sizeof caption, "%s", c->caption);
+            if (c->zoom_beta) {
+                const cJSON *u = cJSON_GetObjectItemCaseSensitive(results, "ukc");
+                const cJSON *b = cJSON_GetObjectItemCaseSensitive(u, "ukc_required_m");
+                const cJSON *k = cJSON_GetObjectItemCaseSensitive(u, "ukc_available_m");
+                if (cJSON_IsNumber(b) && cJSON_IsNumber(k) && b->valuedouble > 0 && 3.0 * b->valuedouble < 2.0 * k->valuedouble) {
+                    double m = ceil(300.0 * b->valuedouble) / 100.0;
+                    snprintf(kcmax, sizeof kcmax, "%.2f", m);
+                    snprintf(caption, sizeof caption, "%s, zoomed on beta: kc from 0 to %.2f m (the available clearance %.2f m is beyond)",
+                             c->caption, m, k->valuedouble);
+                }
+            }
+            const char *a1[] = {"chart", c->kind, p.path[c->source], "-o", svg, "--kc-max", kcmax};
+            const char *a2[] = {"chart", c->kind, p.path[c->source], "-o", png, "--scale", "2", "--kc-max", kcmax};
+            if ((rc = run(cmd_chart, kcmax[0] ? 7 : 5, a1)) || (rc = run(cmd_chart, kcmax[0] ? 9 : 7, a2))) goto fail;
+            char *text = cli_read_file(svg, NULL);
+            if (!text) { rc = EXIT_COMPUTE; goto fail; }
+            const char *s = strstr(text, "<svg");
+            rb_str(&figs, "<figure class=\"chart\" data-section=\"");
+            rb_html(&figs, c->section);
+            rb_str(&figs, "\" id=\"chart-");
+            rb_html(&figs, c->kind);
+            rb_str(&figs, "\">");
+            /* ids are per document: the clip path of each inline chart gets its own */
+            char clip[96];
+            snprintf(clip, sizeof clip, "fw-plot-%s", c->kind);
+            rb_replace(&figs, s ? s : text, "fw-plot", clip);
+            rb_str(&figs, "<figcaption>");
+            rb_html(&figs, caption);
+            rb_str(&figs, " <a href=\"charts/");
+            rb_html(&figs, c->kind);
+            rb_str(&figs, ".png\">PNG</a> <a href=\"charts/");
+            rb_html(&figs, c->kind);
+            rb_str(&figs, ".svg\">SVG</a></figcaption></figure>\n");
+            free(text);
+            cJSON *e = cJSON_CreateObject();
+            cJSON_AddStringToObject(e, "kind", c->kind);
+            cJSON_AddStringToObject(e, "section", c->section);
+            cJSON_AddStringToObject(e, "caption", caption);
+            if (kcmax[0]) cJSON_AddNumberToObject(e, "kc_max_m", atof(kcmax));
+            cJSON_AddStringToObject(e, "source", src_key[c->source]);
+            cJSON_AddItemToArray(cl, e);
+        }
+    }
+
+    /* results.json, then the page with the same data inline */
+    rjson = cJSON_Print(results);
+    if (!rjson || figs.oom) { cli_error("out of memory"); rc = EXIT_COMPUTE; goto fail; }
+    {
+        char *f = path_join(work, "results.json");
+        rc = f ? write_text(f, rjson, strlen(rjson)) : EXIT_COMPUTE;
+        free(f);
+        if (rc) goto fail;
+        char *compact = cJSON_PrintUnformatted(results);
+        if (!compact) { cli_error("out of memory"); rc = EXIT_COMPUTE; goto fail; }
+        rc = build_page(&page, &p, compact, &figs, wasm, wasm_n);
+        free(compact);
+        if (rc) goto fail;
+        f = path_join(work, "index.html");
+        rc = f ? write_text(f, page.s, page.n) : EXIT_COMPUTE;
+        free(f);
+        if (rc) goto fail;
+        f = path_join(work, ".fairway-report");
+        rc = f ? write_text(f, "fairway report\n", 15) : EXIT_COMPUTE;
+        free(f);
+        if (rc) goto fail;
+    }
+    rm_tree(wdata);
+    {
+        char *mk = path_join(work, ".fairway-work");
+        if (mk) unlink(mk);
+        free(mk);
+    }
+    if (!p.embedded[SRC_TRANSIT] && !p.embedded[SRC_POLICY] && !p.embedded[SRC_GUIDELINE] && !p.embedded[SRC_SIMULATION])
+        rmdir(winputs);
+    if ((rc = install_dir(work, out))) goto fail;
+    progress(quiet, "wrote %s/index.html, %s/results.json, %s/charts/", out, out, out);
+    goto done;
+fail:
+    rm_tree(work);
+done:
+    free(work);
+    free(wdata);
+    free(wcharts);
+    free(winputs);
+    free(wasm);
+    free(rjson);
+    free(figs.s);
+    free(page.s);
+    cJSON_Delete(results);
+    project_free(&p);
+    return rc;
+}

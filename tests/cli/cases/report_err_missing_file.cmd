@@ -1,0 +1,1 @@
+$FAIRWAY report $FIX/report/bad/missing_file.json -o r --no-whatif

@@ -1,0 +1,1 @@
+$FAIRWAY report $FIX/report/bad/no_transit.json -o r --no-whatif

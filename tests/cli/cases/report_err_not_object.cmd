@@ -1,0 +1,1 @@
+$FAIRWAY report $FIX/report/bad/not_object.json -o r --no-whatif
