@@ -247,6 +247,94 @@ START_TEST(errors_and_helpers)
 }
 END_TEST
 
+/* Every sub-passage at the time the ship passes it (docs/simulation.md): a deep 1 km sub-passage A, then a
+ * shallow 1 km sub-passage B with h_B - T = level - 2; 12 h transit (speed 0, duration shared by length:
+ * 6 h each); tide 2 + cos(w t), calm water. B is passed over [s + 6, s + 12] and is checked at both ends:
+ * allowed <=> cos(w (s + 6)) > 0 and cos(w (s + 12)) > 0, i.e. (w = 15.041 deg/h, w 6 h = 90.25 deg)
+ * w s in (179.75, 269.5) deg mod 360: an open window of 89.75 deg per tidal period P. (The old rule, one
+ * least level for the whole transit, also needs cos(w s) > 0 and never allows it.) By hand: share of
+ * ships sailing at once 89.75/360 = 0.2493; a ship ready in the closed part (length L = P 270.25/360)
+ * waits on average L/2 plus half a step, so E[w] = L^2 / (2 P) + (L / P) dt / 2 = 6.763 h (dt = 0.05 h). */
+START_TEST(sub_passage_times)
+{
+    fix f;
+    fix_init(&f, 10.0, 12.0, 2.0, 1.0);
+    fw_channel_segment segs[2] = {f.seg, f.seg};
+    segs[0].depth_below_datum_m = 30.0;
+    f.s.transit.channel.segments = segs;
+    f.s.transit.channel.count = 2;
+    f.s.transit.duration_s = 12.0 * 3600.0;
+    f.s.ships = 2000.0;
+    f.s.wait_step_h = 0.05;
+    f.s.level_bin_m = 0.001;
+    fw_sim_cache *c = NULL;
+    fw_error e = {0};
+    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    double P = 360.0 / 15.0410686, L = P * 270.25 / 360.0;
+    double want = L * L / (2.0 * P) + (L / P) * 0.05 / 2.0;
+    double w = 0.0, n = 0.0, waited = 0.0;
+    for (int r = 0; r < 4; r++) {
+        fw_sim_result res;
+        ck_assert_int_eq(fw_sim_run(&f.s, c, 5, (uint64_t)r, &res, &e), FW_OK);
+        ck_assert_uint_eq(res.topups, 0);
+        ck_assert_double_eq_tol(res.occupancy_h, 12.0 * (double)res.departures, 1e-6);
+        w += res.waiting_h;
+        n += (double)res.departures;
+        waited += (double)res.waited;
+    }
+    /* ~8000 ships, sd of one wait ~5 h: sd of the mean 0.06 h */
+    ck_assert_msg(fabs(w / n - want) < 0.25, "mean wait %g h, hand %g h", w / n, want);
+    ck_assert_msg(fabs((1.0 - waited / n) - 89.75 / 360.0) < 0.03, "share sailing at once %g", 1.0 - waited / n);
+    fw_sim_cache_free(c);
+}
+END_TEST
+
+/* A water-level record as the tide (fw_level_series): the harmonic of tidal_window_waiting tabulated every
+ * 0.01 h (linear interpolation error A w^2 dt^2 / 8 = 1e-6 m, below the 1 mm bins except at rare bin edges)
+ * gives the same mean wait as the harmonic tide; a record shorter than period + horizon is refused. */
+START_TEST(level_series_tide)
+{
+    fix f;
+    fix_init(&f, 10.0, 12.0, 2.0, 1.0);
+    f.s.ships = 500.0;
+    f.s.period_h = 60.0 * 24.0;
+    f.s.wait_step_h = 0.05;
+    f.s.level_bin_m = 0.001;
+    size_t n = (size_t)((f.s.period_h + f.s.horizon_h) / 0.01) + 2;
+    double *z = malloc(n * sizeof *z);
+    ck_assert_ptr_nonnull(z);
+    for (size_t i = 0; i < n; i++) z[i] = 2.0 + cos(15.0410686 * PI_ / 180.0 * 0.01 * (double)i);
+    fw_level_series ls = {NULL, z, n, 0.0, 0.01};
+    fw_sim_cache *c = NULL, *cs = NULL;
+    fw_error e = {0};
+    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    fw_sim_scenario s2 = f.s;
+    s2.tide = NULL;
+    s2.levels = &ls;
+    ck_assert_int_eq(fw_sim_cache_new(&s2, &cs, &e), FW_OK);
+    double w1 = 0.0, w2 = 0.0, n1 = 0.0, n2 = 0.0;
+    for (int r = 0; r < 3; r++) {
+        fw_sim_result a, b;
+        ck_assert_int_eq(fw_sim_run(&f.s, c, 3, (uint64_t)r, &a, &e), FW_OK);
+        ck_assert_int_eq(fw_sim_run(&s2, cs, 3, (uint64_t)r, &b, &e), FW_OK);
+        ck_assert_uint_eq(a.departures, b.departures); /* no residual draws: the same departure stream */
+        w1 += a.waiting_h;
+        w2 += b.waiting_h;
+        n1 += (double)a.departures;
+        n2 += (double)b.departures;
+    }
+    ck_assert_msg(fabs(w1 / n1 - w2 / n2) < 0.01, "mean wait harmonic %g h, record %g h", w1 / n1, w2 / n2);
+    fw_sim_cache_free(cs);
+    cs = NULL;
+    ls.n = n / 2;
+    ck_assert_int_eq(fw_sim_cache_new(&s2, &cs, &e), FW_EINVAL);
+    ck_assert_str_eq(e.field, "levels");
+    ck_assert_ptr_null(cs);
+    fw_sim_cache_free(c);
+    free(z);
+}
+END_TEST
+
 Suite *simulate_suite(void)
 {
     Suite *s = suite_create("simulate");
@@ -257,6 +345,8 @@ Suite *simulate_suite(void)
     tcase_add_test(tc, shallow_all_topup);
     tcase_add_test(tc, determinism_and_waves);
     tcase_add_test(tc, errors_and_helpers);
+    tcase_add_test(tc, sub_passage_times);
+    tcase_add_test(tc, level_series_tide);
     suite_add_tcase(s, tc);
     return s;
 }

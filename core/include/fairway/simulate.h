@@ -11,10 +11,13 @@
  * Decision rule for a departure ready at time t (hours):
  *   candidate sailing times t_j = t + j dt_w, j = 0, 1, ... while
  *   j dt_w + D <= horizon (D the transit duration);
- *   water level of a candidate: the least of the astronomical tide at the
- *   ends of every sub-passage's passing interval, plus the meteorological
- *   residual of the step holding t_j, rounded DOWN to the level bin
- *   (default 1 cm; the same level is used in every sub-passage);
+ *   water level of sub-passage i for a candidate: the least of the
+ *   astronomical tide (or the level series) at the two ends of the
+ *   sub-passage's passing interval [t_j + T_i, t_j + T_{i+1}] (T_i the time
+ *   from the start to the sub-passage's entrance at the speed), plus the
+ *   meteorological residual of the step holding t_j (held over the
+ *   transit), rounded DOWN to the level bin (default 1 cm): every
+ *   sub-passage is checked at the time the ship passes it;
  *   sea state: without persistence one draw per departure, kept while it
  *   waits (the thesis); with persistence tau > 0 the state of the sea-state
  *   sequence (fw_climate_persist, step dt_w) at t_j;
@@ -28,9 +31,11 @@
  *   and tops up (T - T_allowed) * 100 * TPC tonnes.
  *
  * Ownership: a scenario only points to caller data, which must outlive the
- * runs. A fw_sim_cache holds the prepared transits of one scenario (one per
- * wave-heading class and level bin, built on first use, and the wave
- * numbers of each level bin, shared by the headings and the top-up drafts)
+ * runs. A fw_sim_cache holds the prepared one-sub-passage transits of one
+ * scenario (one per wave-heading class, sub-passage class and level bin,
+ * built on first use; sub-passages of equal geometry share them), and the
+ * wave numbers of each (sub-passage class, level bin), shared by the
+ * headings and the top-up drafts)
  * and the per-run buffers; it is not thread-safe: give each thread its own
  * (or, for a grid, one thread per scenario). A fw_sim_draw is read-only. Results do not
  * depend on the cache's state nor on the order of replications: replication
@@ -62,7 +67,7 @@ typedef struct fw_sim_scenario {
     const double *omega;       /* n_omega frequencies [rad/s] of the transfer functions */
     size_t n_omega;
     double alpha;              /* acceptable whole-transit touch probability, (0, 1) */
-    const fw_tide *tide;       /* harmonic tide + residual (required) */
+    const fw_tide *tide;       /* harmonic tide + residual (required unless `levels` is given) */
     const fw_climate *climate; /* sea states; NULL = calm water (no waves) */
     fw_climate_mode climate_mode;
     double persistence_h;      /* 0 = one sea state per departure (thesis); > 0 = correlation time */
@@ -75,6 +80,10 @@ typedef struct fw_sim_scenario {
     double draft_min_m;        /* lowest draft of the top-up search; 0 = 0.5 T */
     double draft_tol_m;        /* bracket of the draft bisection; 0 = 0.01 m */
     double tonnes_per_cm;      /* TPC; 0 = fw_sim_tonnes_per_cm(ship) */
+    const fw_level_series *levels; /* NULL, or a water-level record used instead of `tide` (no residual is
+                                      added): simulation time t is series time t_0 + t, and the record must
+                                      cover [t_0, t_0 + period_h + horizon_h] (FW_EINVAL "levels" otherwise;
+                                      it is not repeated) */
 } fw_sim_scenario;
 
 /* Outputs of one replication. */
@@ -96,7 +105,7 @@ typedef struct fw_sim_result {
 typedef struct fw_sim_cache fw_sim_cache;
 
 /* Validate the scenario and make its cache. FW_EINVAL naming "alpha", "tide"
- * (and the tide's field), "period_h", "ships", "wait_step_h", "horizon_h"
+ * (and the tide's field), "levels" (the series' fields, or too short), "period_h", "ships", "wait_step_h", "horizon_h"
  * ("shorter than the transit (D h)"), "level_bin_m", "draft_min_m",
  * "draft_tol_m", "tonnes_per_cm", "persistence_h", "make", "omega", or the
  * transit case's fields; FW_ENOMEM. */
