@@ -3,11 +3,15 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <time.h>
 #include <unistd.h>
 
+#include "csv.h"
 #include "env_json.h"
 #include "fairway/simulate.h"
 #include "simulate_cmds.h"
+#include "transit_case.h"
 
 #define PI 3.14159265358979323846
 #define SIM_MAX_SEG 1000
@@ -44,6 +48,14 @@ typedef struct sim_case {
     double omega[200];
     size_t n_omega;
     fw_tide tide;
+    fw_level_series levels;    /* a water-level record instead of the harmonic tide (have_levels) */
+    int have_levels;
+    csv_table lv;              /* owns the record's columns */
+    char tide_file[512];       /* the record's file name as given */
+    int have_targets;          /* the tide file's calibration.targets (Table 6.1) */
+    fw_tide_targets targets;
+    transit_case rao;          /* only its RAO source (transit_case_parse_rao) */
+    fw_rao_source *rao_src;    /* a table source, made once and shared (fw_rao_factory_shared) */
     fw_climate *climate;
     fw_climate_info cinfo;
     fw_climate_mode mode;
@@ -55,6 +67,87 @@ typedef struct sim_case {
     double g_bed[SIM_MAX_GRID], g_speed[SIM_MAX_GRID], g_ships[SIM_MAX_GRID];
     size_t n_bed, n_speed, n_ships;
 } sim_case;
+
+static void sim_case_free(sim_case *c)
+{
+    if (!c) return;
+    fw_climate_free(c->climate);
+    fw_rao_source_free(c->rao_src);
+    transit_case_free(&c->rao);
+    csv_free(&c->lv);
+    free(c);
+}
+
+/* The tide as a water-level record: a CSV file with columns time_h and level_m (docs/formats.md). */
+static int load_level_series(const char *file, const char *name, sim_case *c)
+{
+    char *path = env_path_join(file, name);
+    if (!path) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    snprintf(c->tide_file, sizeof c->tide_file, "%s", name);
+    int rc = csv_read(path, &c->lv);
+    const double *t = NULL, *z = NULL;
+    for (size_t j = 0; !rc && j < c->lv.ncols; j++) {
+        if (!strcmp(c->lv.names[j], "time_h")) t = c->lv.cols[j];
+        else if (!strcmp(c->lv.names[j], "level_m")) z = c->lv.cols[j];
+    }
+    if (!rc && (!t || !z)) {
+        cli_error("%s: expected the columns time_h and level_m, '%s' is missing", path, t ? "level_m" : "time_h");
+        rc = EXIT_USAGE;
+    }
+    if (!rc && c->lv.nrows < 2) {
+        cli_error("%s: a water-level record needs at least 2 rows, got %zu", path, c->lv.nrows);
+        rc = EXIT_USAGE;
+    }
+    for (size_t i = 1; !rc && i < c->lv.nrows; i++)
+        if (!(t[i] > t[i - 1])) { /* line i + 2 of the file (after the header) */
+            cli_error("%s:%zu: time_h: times must increase, %g h after %g h", path, i + 2, t[i], t[i - 1]);
+            rc = EXIT_USAGE;
+        }
+    if (!rc) {
+        fw_level_series ls = {t, z, c->lv.nrows, 0.0, 0.0};
+        fw_error err = {0};
+        if (fw_level_series_validate(&ls, &err) != FW_OK) {
+            cli_error("%s: %s: %s", path, !strcmp(err.field, "times") ? "time_h" : "level_m", err.message);
+            rc = EXIT_USAGE;
+        } else {
+            c->levels = ls;
+            c->have_levels = 1;
+        }
+    }
+    free(path);
+    return rc;
+}
+
+/* calibration.targets of a tide file or object (Table 6.1), if given: shown beside the generated statistics. */
+static void load_tide_targets(const char *file, const cJSON *tn, sim_case *c)
+{
+    cJSON *owned = NULL;
+    const cJSON *o = tn;
+    if (cJSON_IsString(tn)) {
+        char *path = env_path_join(file, tn->valuestring);
+        owned = path ? cli_load_json(path) : NULL;
+        free(path);
+        o = owned;
+    }
+    const cJSON *cal = o ? cJSON_GetObjectItemCaseSensitive(o, "calibration") : NULL;
+    const cJSON *tg = cal ? cJSON_GetObjectItemCaseSensitive(cal, "targets") : NULL;
+    const cJSON *m = tg ? cJSON_GetObjectItemCaseSensitive(tg, "mean_m") : NULL;
+    const cJSON *p1 = tg ? cJSON_GetObjectItemCaseSensitive(tg, "p1_m") : NULL;
+    const cJSON *p99 = tg ? cJSON_GetObjectItemCaseSensitive(tg, "p99_m") : NULL;
+    if (cJSON_IsNumber(m) && cJSON_IsNumber(p1) && cJSON_IsNumber(p99)) {
+        c->targets.mean_m = m->valuedouble;
+        c->targets.p1_m = p1->valuedouble;
+        c->targets.p99_m = p99->valuedouble;
+        c->have_targets = 1;
+    }
+    cJSON_Delete(owned);
+}
+
+/* A source for any other kind of transit_case (e.g. a draft-dependent one): asked again for each draft. */
+static fw_rao_source *case_rao_factory(const fw_ship *ship, void *ctx, fw_error *err)
+{
+    return transit_case_source_for((const transit_case *)ctx, ship, err);
+}
 
 static int positive(const char *f, const cJSON *o, const char *w, const char *k, int req, double *v)
 {
@@ -181,21 +274,31 @@ static int parse_case(const char *file, sim_case *c)
         rc = EXIT_USAGE;
         goto done;
     }
-    o = NULL;
-    if ((rc = cli_get_object(file, root, "", "rao", 0, &o))) goto done;
-    if (o) {
-        const char *src = NULL;
-        if ((rc = cli_get_string(file, o, "rao", "source", 1, &src))) goto done;
-        if (strcmp(src, "closed-form")) {
-            cli_error("%s: rao.source: simulate supports only closed-form for now, got '%s'", file, src);
-            rc = EXIT_USAGE;
-            goto done;
-        }
+    /* the RAO source, as fairway ukc reads it (closed-form, veres, table, pdstrip) */
+    if ((rc = transit_case_parse_rao(file, root, &c->rao))) goto done;
+    if (c->rao.rao_kind == TC_RAO_TABLE) {
+        fw_error err = {0};
+        c->rao_src = fw_rao_source_from_table(c->rao.table, &err);
+        if (!c->rao_src) { rc = cli_core_error(file, "rao", &err); goto done; }
     }
-    /* tide and waves */
+    /* tide (harmonic, or a water-level record) and waves */
     const cJSON *tn = cJSON_GetObjectItemCaseSensitive(root, "tide");
     if (!tn) { cli_error("%s: tide: missing (a file name or an object)", file); rc = EXIT_USAGE; goto done; }
-    if ((rc = env_load_tide(file, tn, "tide", &c->tide))) goto done;
+    const char *series = NULL;
+    if (cJSON_IsString(tn)) {
+        size_t l = strlen(tn->valuestring);
+        if (l >= 4 && !strcasecmp(tn->valuestring + l - 4, ".csv")) series = tn->valuestring;
+    } else if (cJSON_IsObject(tn) && cJSON_GetObjectItemCaseSensitive(tn, "series_file")) {
+        static const char *const lk[] = {"series_file", "source", "note", NULL};
+        if ((rc = cli_check_keys(file, tn, "tide", lk))) goto done;
+        if ((rc = cli_get_string(file, tn, "tide", "series_file", 1, &series))) goto done;
+    }
+    if (series) {
+        if ((rc = load_level_series(file, series, c))) goto done;
+    } else {
+        if ((rc = env_load_tide(file, tn, "tide", &c->tide))) goto done;
+        load_tide_targets(file, tn, c);
+    }
     const cJSON *wn = cJSON_GetObjectItemCaseSensitive(root, "waves");
     if (wn && !cJSON_IsNull(wn)) {
         if ((rc = env_load_climate(file, wn, "waves", &c->climate, &c->cinfo))) goto done;
@@ -281,7 +384,6 @@ static int parse_case(const char *file, sim_case *c)
     fw_grid_uniform(0.05, 3.0, c->n_omega, c->omega, NULL);
 done:
     cJSON_Delete(root);
-    if (rc) { fw_climate_free(c->climate); c->climate = NULL; }
     return rc;
 }
 
@@ -297,6 +399,50 @@ static const char *const out_names[N_OUT] = {"departures", "waiting_h", "waiting
                                              "topup_tonnes", "expected_touches", "utilisation",
                                              "cost_waiting_usd", "cost_topup_usd", "cost_operation_usd"};
 
+/* The progress bar on stderr (a terminal, not --quiet): one line for the whole command, redrawn in place. */
+typedef struct progress {
+    int on;
+    const char *what;    /* "simulate", "optimize" */
+    const char *unit;    /* "replications", "scenarios"; NULL: show the scenario scen of nscen */
+    size_t base, total;  /* work done before this scenario, and in all */
+    size_t scen, nscen;
+    struct timespec t0;
+} progress;
+
+static void progress_show(const progress *p, size_t done)
+{
+    if (!p || !p->on) return;
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    double el = (double)(now.tv_sec - p->t0.tv_sec) + 1e-9 * (double)(now.tv_nsec - p->t0.tv_nsec);
+    double f = p->total ? (double)done / (double)p->total : 1.0;
+    int w = 30, k = (int)(w * f);
+    char what[64];
+    if (p->unit) snprintf(what, sizeof what, "%zu/%zu %s", done, p->total, p->unit);
+    else snprintf(what, sizeof what, "scenario %zu/%zu", p->scen, p->nscen);
+    char eta[32] = "";
+    if (done > 0 && done < p->total) snprintf(eta, sizeof eta, ", ~%.0f s left", el / f - el);
+    fprintf(stderr, "\r%s [%.*s%*s] %3d%%  %s  %.0f s%s   ", p->what, k, "##############################", w - k, "",
+            (int)(100.0 * f), what, el, eta);
+    fflush(stderr);
+}
+
+static void progress_start(progress *p, int on, const char *what, const char *unit, size_t total)
+{
+    memset(p, 0, sizeof *p);
+    p->on = on;
+    p->what = what;
+    p->unit = unit;
+    p->total = total;
+    clock_gettime(CLOCK_MONOTONIC, &p->t0);
+    progress_show(p, 0);
+}
+
+static void progress_end(const progress *p)
+{
+    if (p->on) fputs("\n", stderr);
+}
+
 typedef struct sim_job {
     const fw_sim_scenario *sc;
     fw_sim_draw *const *draws; /* per replication, or NULL */
@@ -306,8 +452,7 @@ typedef struct sim_job {
     int rc;
     fw_error err;
     pthread_mutex_t mu;
-    int progress;
-    const char *label;
+    const progress *pg;
 } sim_job;
 
 static void *worker(void *arg)
@@ -327,12 +472,7 @@ static void *worker(void *arg)
         pthread_mutex_lock(&j->mu);
         if (rc && !j->rc) { j->rc = rc; j->err = err; }
         j->done++;
-        if (j->progress) {
-            int w = 40, f = (int)((double)w * (double)j->done / (double)j->nrep);
-            fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu", j->label, f, "########################################", w - f, "",
-                    j->done, j->nrep);
-            fflush(stderr);
-        }
+        if (j->pg) progress_show(j->pg, j->pg->base + j->done);
         pthread_mutex_unlock(&j->mu);
     }
     fw_sim_cache_free(cache);
@@ -360,11 +500,14 @@ static void make_scenario(const sim_case *c, double bed, double speed, double sh
     sc_->transit.channel.count = c->nseg;
     sc_->transit.speed_m_s = speed * FW_KNOT_M_S;
     sc_->transit.heading_rad = PI;
-    sc_->make = fw_rao_factory_closed_form;
+    if (c->rao.rao_kind == TC_RAO_CLOSED) sc_->make = fw_rao_factory_closed_form;
+    else if (c->rao.rao_kind == TC_RAO_TABLE) { sc_->make = fw_rao_factory_shared; sc_->make_ctx = c->rao_src; }
+    else { sc_->make = case_rao_factory; sc_->make_ctx = (void *)&c->rao; }
     sc_->omega = c->omega;
     sc_->n_omega = c->n_omega;
     sc_->alpha = c->alpha;
-    sc_->tide = &c->tide;
+    sc_->tide = c->have_levels ? NULL : &c->tide;
+    sc_->levels = c->have_levels ? &c->levels : NULL;
     sc_->climate = c->climate;
     sc_->climate_mode = c->mode;
     sc_->persistence_h = c->persistence_h;
@@ -379,7 +522,7 @@ static void make_scenario(const sim_case *c, double bed, double speed, double sh
 }
 
 static int run_scenario(const sim_case *c, double bed, double speed, double ships, size_t nrep, uint64_t seed,
-                        fw_sim_draw *const *draws, int threads, int progress, const char *label, scen_result *out)
+                        fw_sim_draw *const *draws, int threads, const progress *pg, scen_result *out)
 {
     memset(out, 0, sizeof *out);
     out->bed = bed;
@@ -391,6 +534,10 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
     fw_error err = {0};
     fw_sim_cache *probe = NULL;
     if (fw_sim_cache_new(&sc, &probe, &err) != FW_OK) {
+        if (!strcmp(err.field, "levels")) {
+            cli_error("%s: tide: %s: %s", c->file, c->tide_file, err.message);
+            return EXIT_USAGE;
+        }
         const char *w = !strcmp(err.field, "horizon_h") || !strcmp(err.field, "ships") ? "simulation" : "";
         return cli_core_error(c->file, w, &err);
     }
@@ -409,8 +556,7 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
     j.draws = draws;
     j.nrep = nrep;
     j.res = calloc(nrep, sizeof *j.res);
-    j.progress = progress;
-    j.label = label;
+    j.pg = pg;
     out->running_wait = calloc(nrep, sizeof *out->running_wait);
     double *x = calloc(nrep * N_OUT, sizeof *x);
     if (!j.res || !x || !out->running_wait) {
@@ -428,7 +574,6 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
     worker(&j);
     for (int i = 0; i < nth; i++) pthread_join(th[i], NULL);
     pthread_mutex_destroy(&j.mu);
-    if (progress) fputs("\n", stderr);
     int rc = 0;
     if (j.rc) {
         cli_error("%s: simulation failed: %s%s%s", c->file, j.err.field, j.err.field[0] ? ": " : "", j.err.message);
@@ -462,11 +607,10 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
 
 /* Scenario k of the grid (speed outer, then ships, then bed level). */
 static int run_grid_point(const sim_case *c, size_t k, size_t nrep, uint64_t seed, fw_sim_draw *const *draws,
-                          int threads, int progress, const char *label, scen_result *out)
+                          int threads, const progress *pg, scen_result *out)
 {
     size_t ib = k % c->n_bed, in = (k / c->n_bed) % c->n_ships, iv = k / (c->n_bed * c->n_ships);
-    return run_scenario(c, c->g_bed[ib], c->g_speed[iv], c->g_ships[in], nrep, seed, draws, threads, progress, label,
-                        out);
+    return run_scenario(c, c->g_bed[ib], c->g_speed[iv], c->g_ships[in], nrep, seed, draws, threads, pg, out);
 }
 
 typedef struct draw_job {
@@ -531,7 +675,8 @@ typedef struct grid_job {
     uint64_t seed;
     fw_sim_draw *const *draws;
     scen_result *r;
-    int progress, rc;
+    const progress *pg;
+    int rc;
     pthread_mutex_t mu;
 } grid_job;
 
@@ -543,22 +688,17 @@ static void *grid_worker(void *arg)
         size_t k = g->next < g->ns && !g->rc ? g->next++ : g->ns;
         pthread_mutex_unlock(&g->mu);
         if (k >= g->ns) break;
-        int rc = run_grid_point(g->c, k, g->nrep, g->seed, g->draws, 1, 0, "", &g->r[k]);
+        int rc = run_grid_point(g->c, k, g->nrep, g->seed, g->draws, 1, NULL, &g->r[k]);
         pthread_mutex_lock(&g->mu);
         if (rc && !g->rc) g->rc = rc;
         g->done++;
-        if (g->progress) {
-            int w = 40, f = (int)((double)w * (double)g->done / (double)g->ns);
-            fprintf(stderr, "\roptimize [%.*s%*s] %zu/%zu scenarios", f, "########################################",
-                    w - f, "", g->done, g->ns);
-            fflush(stderr);
-        }
+        progress_show(g->pg, g->done);
         pthread_mutex_unlock(&g->mu);
     }
     return NULL;
 }
 
-static int validate_and_warn(const sim_case *c, int progress)
+static int validate_and_warn(const sim_case *c)
 {
     scen_result r;
     int rc = 0;
@@ -566,7 +706,7 @@ static int validate_and_warn(const sim_case *c, int progress)
         for (size_t iv = 0; iv < (c->n_speed ? c->n_speed : 1) && !rc; iv++)
             for (size_t in = 0; in < (c->n_ships ? c->n_ships : 1) && !rc; in++)
                 rc = run_scenario(c, c->n_bed ? c->g_bed[ib] : c->bed_level_m, c->n_speed ? c->g_speed[iv] : c->speed_kn,
-                                  c->n_ships ? c->g_ships[in] : c->ships_per_year, 0, 0, NULL, 1, progress, "", &r);
+                                  c->n_ships ? c->g_ships[in] : c->ships_per_year, 0, 0, NULL, 1, NULL, &r);
     if (!rc && c->climate && c->cinfo.normalised)
         cli_warn("%s: waves: the tables sum to %g and %g; normalised", c->file, c->cinfo.sum_hs_tz, c->cinfo.sum_hs_dir);
     return rc;
@@ -618,10 +758,15 @@ static void inputs_json(cJSON *root, const sim_case *c, size_t nrep, double seed
     cJSON_AddNumberToObject(in, "persistence_h", c->persistence_h);
     cJSON_AddStringToObject(in, "sampling", c->mode == FW_CLIMATE_GAMMA ? "gamma" : "table");
     cJSON_AddStringToObject(in, "waves", c->climate ? "climate table" : "none (calm water)");
-    cJSON_AddStringToObject(in, "rao_source", "closed-form");
+    cJSON_AddStringToObject(in, "rao_source", c->rao.rao_name);
+    if (c->rao.rao_file[0]) cJSON_AddStringToObject(in, "rao_file", c->rao.rao_file);
+    if (c->have_levels) cJSON_AddStringToObject(in, "tide_series_file", c->tide_file);
     cJSON *w = cJSON_AddArrayToObject(root, "warnings");
-    cJSON_AddItemToArray(w, cJSON_CreateString("the closed-form transfer functions are not valid in shallow water "
-                                               "(see docs/motion_validation.md); results are indicative"));
+    if (c->rao.rao_kind == TC_RAO_CLOSED)
+        cJSON_AddItemToArray(w, cJSON_CreateString("the closed-form transfer functions are not valid in shallow water "
+                                                   "(see docs/motion_validation.md); results are indicative"));
+    if (c->rao.table && c->rao.table->n_depth == 0)
+        cJSON_AddItemToArray(w, cJSON_CreateString("the RAO table has no water-depth axis; it is used at every depth"));
 }
 
 typedef struct opts {
@@ -730,15 +875,33 @@ static void gencheck_json(cJSON *root, const sim_case *c, double seed, double sh
         double *z = n >= 2 ? malloc(n * sizeof *z) : NULL;
         fw_level_stats st;
         fw_rng_init(&rng, (uint64_t)seed, base + 2);
-        if (z && fw_tide_series(&c->tide, &rng, 0.0, 0.25, n, z, &err) == FW_OK &&
-            fw_level_stats_compute(z, n, &st, &err) == FW_OK) {
+        int ok = z != NULL;
+        if (ok && c->have_levels) { /* the record itself over the simulated period */
+            double t0 = c->levels.t_h[0];
+            for (size_t i = 0; ok && i < n; i++) ok = fw_level_series_at(&c->levels, t0 + 0.25 * (double)i, &z[i], &err) == FW_OK;
+        } else if (ok) {
+            ok = fw_tide_series(&c->tide, &rng, 0.0, 0.25, n, z, &err) == FW_OK;
+        }
+        if (ok && fw_level_stats_compute(z, n, &st, &err) == FW_OK) {
             cJSON *o = cJSON_AddObjectToObject(g, "water_level");
-            cJSON_AddStringToObject(o, "record", "generated over the simulated period at 15 min");
+            cJSON_AddStringToObject(o, "record", c->have_levels ? "the water-level record over the simulated period at 15 min"
+                                                                : "generated over the simulated period at 15 min");
             cJSON_AddNumberToObject(o, "mean_m", st.mean_m);
             cJSON_AddNumberToObject(o, "p1_m", st.p1_m);
             cJSON_AddNumberToObject(o, "p99_m", st.p99_m);
             cJSON_AddNumberToObject(o, "min_m", st.min_m);
             cJSON_AddNumberToObject(o, "max_m", st.max_m);
+            fw_tide_check chk;
+            if (c->have_targets && fw_tide_check_stats(&st, &c->targets, 0.05, &chk, &err) == FW_OK) {
+                cJSON *t = cJSON_AddObjectToObject(o, "targets");
+                cJSON_AddStringToObject(t, "source", "the tide file's calibration.targets (Table 6.1 for Cam Pha)");
+                cJSON_AddNumberToObject(t, "mean_m", c->targets.mean_m);
+                cJSON_AddNumberToObject(t, "p1_m", c->targets.p1_m);
+                cJSON_AddNumberToObject(t, "p99_m", c->targets.p99_m);
+                cJSON_AddNumberToObject(o, "max_abs_difference_m", chk.max_abs_m);
+                cJSON_AddNumberToObject(o, "tolerance_m", 0.05);
+                cJSON_AddBoolToObject(o, "pass", chk.pass);
+            }
         }
         free(z);
     }
@@ -751,16 +914,18 @@ int cmd_simulate(int argc, char **argv)
     if (rc) return rc < 0 ? EXIT_OK : rc;
     sim_case *c = malloc(sizeof *c);
     if (!c) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    if ((rc = parse_case(op.in, c))) { free(c); return rc; }
+    if ((rc = parse_case(op.in, c))) { sim_case_free(c); return rc; }
     size_t nrep = op.have_nrep ? op.nrep : c->replications;
     double seed = op.have_seed ? op.seed : c->seed;
     scen_result r;
     memset(&r, 0, sizeof r);
-    int progress = !op.quiet && isatty(2);
+    int progress_on = !op.quiet && isatty(2);
     c->n_bed = c->n_speed = c->n_ships = 0; /* simulate: the case's own scenario */
-    if ((rc = validate_and_warn(c, 0))) { fw_climate_free(c->climate); free(c); return rc; }
-    rc = run_scenario(c, c->bed_level_m, c->speed_kn, c->ships_per_year, nrep, (uint64_t)seed, NULL, op.threads, progress,
-                      "simulate", &r);
+    if ((rc = validate_and_warn(c))) { sim_case_free(c); return rc; }
+    progress pg;
+    progress_start(&pg, progress_on, "simulate", "replications", nrep);
+    rc = run_scenario(c, c->bed_level_m, c->speed_kn, c->ships_per_year, nrep, (uint64_t)seed, NULL, op.threads, &pg, &r);
+    progress_end(&pg);
     if (!rc) {
         cJSON *root = cJSON_CreateObject();
         inputs_json(root, c, nrep, seed);
@@ -774,8 +939,7 @@ int cmd_simulate(int argc, char **argv)
         cJSON_Delete(root);
     }
     free(r.running_wait);
-    fw_climate_free(c->climate);
-    free(c);
+    sim_case_free(c);
     return rc;
 }
 
@@ -786,17 +950,18 @@ int cmd_optimize(int argc, char **argv)
     if (rc) return rc < 0 ? EXIT_OK : rc;
     sim_case *c = malloc(sizeof *c);
     if (!c) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    if ((rc = parse_case(op.in, c))) { free(c); return rc; }
+    if ((rc = parse_case(op.in, c))) { sim_case_free(c); return rc; }
     if (!c->n_bed) { c->g_bed[0] = c->bed_level_m; c->n_bed = 1; }
     if (!c->n_speed) { c->g_speed[0] = c->speed_kn; c->n_speed = 1; }
     if (!c->n_ships) { c->g_ships[0] = c->ships_per_year; c->n_ships = 1; }
     size_t nrep = op.have_nrep ? op.nrep : c->replications;
     double seed = op.have_seed ? op.seed : c->seed;
     size_t ns = c->n_bed * c->n_speed * c->n_ships;
-    if ((rc = validate_and_warn(c, 0))) { fw_climate_free(c->climate); free(c); return rc; }
+    if ((rc = validate_and_warn(c))) { sim_case_free(c); return rc; }
     scen_result *r = calloc(ns, sizeof *r);
-    if (!r) { cli_error("out of memory"); fw_climate_free(c->climate); free(c); return EXIT_COMPUTE; }
-    int progress = !op.quiet && isatty(2);
+    if (!r) { cli_error("out of memory"); sim_case_free(c); return EXIT_COMPUTE; }
+    int progress_on = !op.quiet && isatty(2);
+    progress pg;
     /* the tide (and sea-state sequence) draws of a replication are the same in every scenario: make them once */
     fw_sim_draw **draws = calloc(nrep, sizeof *draws);
     if (!draws) { cli_error("out of memory"); rc = EXIT_COMPUTE; }
@@ -812,7 +977,8 @@ int cmd_optimize(int argc, char **argv)
             g.draws = draws;
             g.ns = ns;
             g.r = r;
-            g.progress = progress;
+            progress_start(&pg, progress_on, "optimize", "scenarios", ns);
+            g.pg = &pg;
             pthread_mutex_init(&g.mu, NULL);
             pthread_t th[64];
             int nth = 0;
@@ -821,14 +987,18 @@ int cmd_optimize(int argc, char **argv)
             grid_worker(&g);
             for (int i = 0; i < nth; i++) pthread_join(th[i], NULL);
             pthread_mutex_destroy(&g.mu);
-            if (progress) fputs("\n", stderr);
+            progress_end(&pg);
             rc = g.rc;
         } else {
+            progress_start(&pg, progress_on, "optimize", NULL, ns * nrep);
+            pg.nscen = ns;
             for (size_t k = 0; k < ns && !rc; k++) {
-                char label[64];
-                snprintf(label, sizeof label, "scenario %zu/%zu", k + 1, ns);
-                rc = run_grid_point(c, k, nrep, (uint64_t)seed, draws, op.threads, progress, label, &r[k]);
+                pg.base = k * nrep;
+                pg.scen = k + 1;
+                rc = run_grid_point(c, k, nrep, (uint64_t)seed, draws, op.threads, &pg, &r[k]);
             }
+            progress_show(&pg, ns * nrep);
+            progress_end(&pg);
         }
     }
     if (draws)
@@ -856,6 +1026,8 @@ int cmd_optimize(int argc, char **argv)
                 cJSON_AddNumberToObject(o, "cost_total_usd", r[best].cost_total);
                 cJSON_AddItemToArray(opt, o);
             }
+        /* the generation checks as fairway simulate prints them (inter-departure times at the case's ships_per_year) */
+        gencheck_json(root, c, seed, c->ships_per_year);
         rc = cli_write_json(op.out, root);
         cJSON_Delete(root);
         if (!rc && op.csv) {
@@ -878,8 +1050,7 @@ int cmd_optimize(int argc, char **argv)
     }
     for (size_t i = 0; i < ns; i++) free(r[i].running_wait);
     free(r);
-    fw_climate_free(c->climate);
-    free(c);
+    sim_case_free(c);
     (void)out_names;
     return rc;
 }

@@ -165,7 +165,7 @@ static int load_table(const char *file, const char *where, const char *path, con
     return 0;
 }
 
-static int parse_rao(const char *file, const cJSON *root, transit_case *c)
+int transit_case_parse_rao(const char *file, const cJSON *root, transit_case *c)
 {
     const cJSON *o = NULL;
     int rc = cli_get_object(file, root, "", "rao", 0, &o);
@@ -312,7 +312,7 @@ int transit_case_load(const char *file, transit_case *c)
         }
         if (!rc) rc = cli_get_number(file, sq, "squat", "huuska_k1", 0, &c->tc.squat.huuska_k1, NULL);
     }
-    if (!rc) rc = parse_rao(file, root, c);
+    if (!rc) rc = transit_case_parse_rao(file, root, c);
     if (!rc) {
         /* frequency grid: the table's range, or 0.05..3 rad/s */
         const cJSON *g = cJSON_GetObjectItemCaseSensitive(root, "omega_rad_s");

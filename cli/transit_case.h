@@ -35,6 +35,10 @@ int transit_case_load(const char *file, transit_case *c);
 void transit_case_free(transit_case *c);
 /* Add a warning (also printed on stderr). */
 void transit_case_warn(transit_case *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Only the `rao` object of a case (source, file or files, relative to `file`) into c's rao_kind, rao_name,
+ * rao_file and table (c zeroed by the caller; transit_case_free releases the table). Also used by
+ * fairway simulate/optimize. */
+int transit_case_parse_rao(const char *file, const cJSON *root, transit_case *c);
 /* A fresh RAO source for `ship` (the closed form depends on the draft; tables do not). */
 fw_rao_source *transit_case_source_for(const transit_case *c, const fw_ship *ship, fw_error *err);
 /* Report a core error with its field mapped to the case's JSON path. */

@@ -1,0 +1,1 @@
+$FAIRWAY optimize $FIX/campha/case_series.json --quiet

@@ -1,0 +1,1 @@
+$FAIRWAY simulate $FIX/campha/bad/series_empty.json --quiet -o $OUT/x.json
