@@ -29,6 +29,8 @@ typedef struct axis_def {
     chart_scale scale;
     int fixed;
     double min, max;
+    char cat[MAX_TICKS][32];     /* category labels at 1..ncat (chart_axis_categories) */
+    size_t ncat;
 } axis_def;
 
 typedef struct series {
@@ -152,6 +154,18 @@ int chart_axis(chart *c, chart_axis_id a, const char *quantity, const char *unit
     c->ax[a].quantity = q;
     c->ax[a].unit = u;
     c->ax[a].scale = scale;
+    return 0;
+}
+
+int chart_axis_categories(chart *c, chart_axis_id a, const char *const *labels, size_t n)
+{
+    if (!c || (a != CHART_X && a != CHART_Y) || !labels || n < 1 || n > MAX_TICKS || c->ax[a].scale != CHART_LINEAR)
+        return -1;
+    for (size_t i = 0; i < n; i++) snprintf(c->ax[a].cat[i], sizeof c->ax[a].cat[0], "%s", labels[i] ? labels[i] : "");
+    c->ax[a].ncat = n;
+    c->ax[a].fixed = 1;
+    c->ax[a].min = 0.5;
+    c->ax[a].max = (double)n + 0.5;
     return 0;
 }
 
@@ -532,6 +546,17 @@ static int extent(const chart *c, chart_axis_id a, double *mn, double *mx)
 static void axis_ticks(const chart *c, chart_axis_id a, double target, ticks *t)
 {
     const axis_def *d = &c->ax[a];
+    if (d->ncat) { /* categories: a labelled tick at each of 1..n, range 0.5..n + 0.5 */
+        memset(t, 0, sizeof *t);
+        t->lo = 0.5;
+        t->hi = (double)d->ncat + 0.5;
+        for (size_t i = 0; i < d->ncat; i++) {
+            t->v[i] = (double)(i + 1);
+            memcpy(t->lab[i], d->cat[i], sizeof t->lab[0]);
+        }
+        t->n = d->ncat;
+        return;
+    }
     int log = d->scale == CHART_LOG10;
     double mn, mx;
     if (d->fixed) {
@@ -710,7 +735,7 @@ int chart_layout(const chart *c, int width, int height, chart_scene *sc)
 
     /* background of the plot area, grid */
     if (add_rect(sc, px0, py0, px1 - px0, py1 - py0, 0xFFFFFF, 1.0, 0)) goto oom;
-    for (size_t i = 0; i < xt.n; i++) {
+    for (size_t i = 0; i < xt.n && !c->ax[CHART_X].ncat; i++) { /* no grid across categories */
         double x = floor(unit_px(&mx, xt.v[i])) + 0.5;
         if (x <= px0 + 1 || x >= px1 - 1) continue;
         if (add_line2(sc, x, py0, x, py1, 1.0, COL_GRID, 0)) goto oom;

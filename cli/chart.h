@@ -36,6 +36,9 @@ chart *chart_new(const char *title);
 void chart_free(chart *c);
 /* Quantity name and unit ("" for none): the axis label is "quantity [unit]". */
 int chart_axis(chart *c, chart_axis_id a, const char *quantity, const char *unit, chart_scale scale);
+/* A categorical linear axis: labelled ticks at 1..n (labels truncated to 31 bytes, n <= 64), range
+ * 0.5..n + 0.5; place bars or points at x = 1..n. */
+int chart_axis_categories(chart *c, chart_axis_id a, const char *const *labels, size_t n);
 /* Fixed range instead of the automatic nice one; min < max (> 0 on a log axis). */
 int chart_axis_range(chart *c, chart_axis_id a, double min, double max);
 int chart_add_line(chart *c, const char *label, const double *x, const double *y, size_t n);

@@ -7,12 +7,13 @@
 
 #include "chart.h"
 #include "chart_cmds.h"
+#include "chart_sim.h"
 #include "transit_case.h"
 
 #define PI 3.14159265358979323846
 
 static const char chart_help[] =
-    "usage: fairway chart KIND CASE.json -o FILE.png|FILE.svg [--width W] [--height H] [--scale S]\n"
+    "usage: fairway chart KIND FILE.json -o FILE.png|FILE.svg [--width W] [--height H] [--scale S]\n"
     "\n"
     "Draw a chart of the case as PNG (our rasteriser and font) or SVG (deterministic\n"
     "text); the format follows the extension of FILE. The file is written atomically.\n"
@@ -26,12 +27,31 @@ static const char chart_help[] =
     "             available clearance, with the available clearance and beta as\n"
     "             vertical lines and the segment's share of alpha as a horizontal line\n"
     "             (--kc-max M sweeps kc from 0 to M m instead, to zoom on beta)\n"
+    "  response, beta-hs, depth-ratio, policy   (transit case; docs/charts.md)\n"
+    "\n"
+    "kinds from the JSON written by fairway optimize / simulate (RESULTS.json):\n"
+    "  sim-waiting      waiting time against ships per year, a line per bed level,\n"
+    "                   at --speed V (default the largest speed) (thesis Fig. 6.10)\n"
+    "  sim-opcost       operation cost (waiting + top-up) likewise (Fig. 6.11)\n"
+    "  sim-cost         total cost against bed level, a line per traffic level at\n"
+    "                   --speed V (Fig. 6.12), or with --ships N a line per speed\n"
+    "                   (Fig. 6.13); the least cost of each line marked\n"
+    "  sim-convergence  running mean of the waiting time against replications\n"
+    "                   (fairway simulate's JSON; Fig. 6.9)\n"
+    "  sim-tide         the simulated water-level statistics beside the tide\n"
+    "                   file's targets (Table 6.1)\n"
+    "kinds from a guideline case (computed as fairway guideline) or its JSON:\n"
+    "  guideline-width, guideline-depth   by method, as bars\n"
     "\n"
     "options:\n"
     "  -o FILE      output file, .png or .svg (required)\n"
     "  --width W    width in px, 200..4000 (default 720)\n"
     "  --height H   height in px, 150..4000 (default 450)\n"
     "  --kc-max M   ptouch: largest clearance of the sweep [m] (default 2 kc)\n"
+    "  --speed V    sim-waiting, sim-opcost, sim-cost: the speed [kn] to draw\n"
+    "  --ships N    sim-cost: lines per speed at N ships per year\n"
+    "  --npv        sim-cost: the present value of the costs over the project life\n"
+    "               (-npv_usd: dredging + discounted operation) instead of one period\n"
     "  --scale S    PNG pixel scale 0.5..4 (default 1): all sizes multiplied by S;\n"
     "               an SVG is scalable and ignores it\n"
     "  -h, --help   this help\n";
@@ -363,6 +383,7 @@ int cmd_chart(int argc, char **argv)
 {
     const char *kind = NULL, *in = NULL, *out = NULL;
     double width = 720, height = 450, scale = 1.0, kc_max = 0.0;
+    chart_sim_opts so = {NAN, NAN, 0};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(chart_help, stdout); return EXIT_OK; }
@@ -388,6 +409,15 @@ int cmd_chart(int argc, char **argv)
             if (cli_parse_double(a, v, &kc_max)) return EXIT_USAGE;
             if (!(kc_max > 0 && kc_max <= 1000)) { cli_error("%s: must be in (0, 1000] m, got '%s'", a, v); return EXIT_USAGE; }
             i++;
+        } else if (!strcmp(a, "--npv")) {
+            so.npv = 1;
+        } else if (!strcmp(a, "--speed") || !strcmp(a, "--ships")) {
+            double d;
+            if (cli_parse_double(a, v, &d)) return EXIT_USAGE;
+            if (!(d > 0 && d <= 1e5)) { cli_error("%s: must be > 0, got '%s'", a, v); return EXIT_USAGE; }
+            if (!strcmp(a, "--speed")) so.speed_kn = d;
+            else so.ships_per_year = d;
+            i++;
         } else if (a[0] == '-' && a[1]) {
             cli_error("chart: unknown option '%s' (see fairway chart --help)", a);
             return EXIT_USAGE;
@@ -395,7 +425,8 @@ int cmd_chart(int argc, char **argv)
         else if (!in) in = a;
         else { cli_error("chart: more than one case file given ('%s')", a); return EXIT_USAGE; }
     }
-    if (!kind) { cli_error("chart: missing KIND (spectrum, ptouch, response, beta-hs, depth-ratio, policy; see fairway chart --help)"); return EXIT_USAGE; }
+    if (!kind) { cli_error("chart: missing KIND (spectrum, ptouch, response, beta-hs, depth-ratio, policy, sim-waiting, sim-opcost, sim-cost, sim-convergence, sim-tide, guideline-width, guideline-depth; see fairway chart --help)"); return EXIT_USAGE; }
+    int sim = chart_sim_has(kind);
     int (*make)(const char *, double, chart **) = !strcmp(kind, "spectrum")      ? chart_spectrum
                                                 : !strcmp(kind, "ptouch")      ? chart_ptouch
                                                 : !strcmp(kind, "response")    ? chart_response
@@ -403,11 +434,20 @@ int cmd_chart(int argc, char **argv)
                                                 : !strcmp(kind, "depth-ratio") ? chart_depth_ratio
                                                 : !strcmp(kind, "policy")      ? chart_policy
                                                                                : NULL;
-    if (!make) {
-        cli_error("chart: unknown KIND '%s' (spectrum, ptouch, response, beta-hs, depth-ratio, policy)", kind);
+    if (!make && !sim) {
+        cli_error("chart: unknown KIND '%s' (spectrum, ptouch, response, beta-hs, depth-ratio, policy, sim-waiting, "
+                  "sim-opcost, sim-cost, sim-convergence, sim-tide, guideline-width, guideline-depth)", kind);
         return EXIT_USAGE;
     }
     if (kc_max > 0 && make != chart_ptouch) { cli_error("--kc-max: only for KIND ptouch"); return EXIT_USAGE; }
+    if (!isnan(so.speed_kn) && (!sim || !strncmp(kind, "guideline", 9) || !strcmp(kind, "sim-convergence") ||
+                                !strcmp(kind, "sim-tide"))) {
+        cli_error("--speed: only for KIND sim-waiting, sim-opcost or sim-cost");
+        return EXIT_USAGE;
+    }
+    if (!isnan(so.ships_per_year) && strcmp(kind, "sim-cost")) { cli_error("--ships: only for KIND sim-cost"); return EXIT_USAGE; }
+    if (so.npv && strcmp(kind, "sim-cost")) { cli_error("--npv: only for KIND sim-cost"); return EXIT_USAGE; }
+    if (!isnan(so.speed_kn) && !isnan(so.ships_per_year)) { cli_error("--ships: give --speed or --ships, not both"); return EXIT_USAGE; }
     if (!in) { cli_error("chart: missing CASE.json (see fairway chart --help)"); return EXIT_USAGE; }
     if (!out) { cli_error("-o: missing, give the output FILE.png or FILE.svg"); return EXIT_USAGE; }
     const char *ext = ext_of(out);
@@ -415,7 +455,7 @@ int cmd_chart(int argc, char **argv)
     if (!svg && !png) { cli_error("-o: unknown extension '%s' of '%s' (use .png or .svg)", ext, out); return EXIT_USAGE; }
 
     chart *c = NULL;
-    int rc = make(in, kc_max, &c);
+    int rc = sim ? chart_sim_make(kind, in, &so, &c) : make(in, kc_max, &c);
     if (rc) return rc;
     if (svg) {
         char *text = NULL;

@@ -448,7 +448,7 @@ static int add_result_json(cJSON *parent, const fw_gl_result *r)
     return bad;
 }
 
-static int write_json(const char *out, const gcase *g, const outset *o)
+static cJSON *build_json(const gcase *g, const outset *o, int *bad_)
 {
     cJSON *root = cJSON_CreateObject();
     int bad = !root;
@@ -470,6 +470,14 @@ static int write_json(const char *out, const gcase *g, const outset *o)
         cJSON *w = cJSON_AddArrayToObject(root, "warnings");
         for (size_t i = 0; w && i < o->nwarn; i++) cJSON_AddItemToArray(w, cJSON_CreateString(o->warn[i]));
     }
+    *bad_ = bad;
+    return root;
+}
+
+static int write_json(const char *out, const gcase *g, const outset *o)
+{
+    int bad = 0;
+    cJSON *root = build_json(g, o, &bad);
     int rc = bad ? EXIT_COMPUTE : cli_write_json(out, root);
     if (bad) cli_error("out of memory building the result");
     cJSON_Delete(root);
@@ -732,6 +740,8 @@ static int write_tables(const char *out, const fw_gl_tables *tab, int json)
 
 /* ------------------------------------------------------------------ main */
 
+static int compute(const char *in, gcase *g, outset *o, fw_gl_tables *tab);
+
 int cmd_guideline(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL;
@@ -781,14 +791,26 @@ int cmd_guideline(int argc, char **argv)
         rc = write_tables(out, tab, format_given ? json : 0);
         goto done;
     }
+    if ((rc = compute(in, g, o, tab))) goto done;
+    rc = json ? write_json(out, g, o) : write_text(out, g, o);
+done:
+    free(o);
+    free(g);
+    fw_gl_tables_free(tab);
+    return rc;
+}
+
+/* The methods selected by the parsed case g, into o (warnings printed). 0 or an exit status. */
+static int compute(const char *in, gcase *g, outset *o, fw_gl_tables *tab)
+{
+    int rc = 0;
     if (!g->want[0] && !g->want[1]) {
         cli_error("%s: width: missing (give a width and/or a depth object; nothing to compute)", in);
-        rc = EXIT_USAGE;
-        goto done;
+        return EXIT_USAGE;
     }
     {
         fw_error err = {0};
-        if (fw_gl_case_check(&g->c, &err) != FW_OK) { rc = cli_core_error(in, "", &err); goto done; }
+        if (fw_gl_case_check(&g->c, &err) != FW_OK) return cli_core_error(in, "", &err);
     }
     override_warnings(tab, o);
     for (int q = 0; q < 2; q++) {
@@ -804,15 +826,34 @@ int cmd_guideline(int argc, char **argv)
             fw_gl_result *r = &o->res[q][m];
             int st = q ? fw_gl_depth(tab, &g->c, (fw_gl_method)m, r, &err)
                        : fw_gl_width(tab, &g->c, (fw_gl_method)m, r, &err);
-            if (st != FW_OK) { rc = cli_core_error(in, "", &err); goto done; }
+            if (st != FW_OK) return cli_core_error(in, "", &err);
             o->have[q][m] = 1;
             for (size_t k = 0; k < r->nnotes; k++)
                 add_warning(o, "%s %s: %s", fw_gl_method_name((fw_gl_method)m), q ? "depth" : "width", r->notes[k]);
         }
     }
     for (size_t k = 0; k < o->nwarn; k++) cli_warn("%s: %s", in, o->warn[k]);
-    rc = json ? write_json(out, g, o) : write_text(out, g, o);
-done:
+    return rc;
+}
+
+int guideline_result_json(const char *in, cJSON **out)
+{
+    *out = NULL;
+    fw_gl_tables *tab = fw_gl_tables_new();
+    gcase *g = calloc(1, sizeof *g);
+    outset *o = calloc(1, sizeof *o);
+    int rc = 0;
+    if (!tab || !g || !o) { cli_error("out of memory"); rc = EXIT_COMPUTE; }
+    cJSON *root = rc ? NULL : cli_load_json(in);
+    if (!rc && !root) rc = EXIT_USAGE;
+    if (!rc) rc = parse_case(in, root, g, tab);
+    cJSON_Delete(root);
+    if (!rc) rc = compute(in, g, o, tab);
+    if (!rc) {
+        int bad = 0;
+        *out = build_json(g, o, &bad);
+        if (bad) { cJSON_Delete(*out); *out = NULL; cli_error("out of memory building the result"); rc = EXIT_COMPUTE; }
+    }
     free(o);
     free(g);
     fw_gl_tables_free(tab);

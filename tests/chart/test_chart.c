@@ -199,6 +199,51 @@ static void test_heatmap_log(const char *dir)
     chart_free(c);
 }
 
+/* A categorical x axis (chart_axis_categories): labels at 1..n, bars at x = 1..n, no vertical grid. Expected
+ * pixels from the scene's own plot area and the stated range 0.5..n + 0.5 (linear map). */
+static void test_categories(const char *dir)
+{
+    static const char *const cats[3] = {"first", "second", "third"};
+    double x[3] = {1, 2, 3}, y[3] = {1, 2, 3};
+    chart *c = chart_new("categories");
+    chart_axis(c, CHART_X, "method", "", CHART_LINEAR);
+    chart_axis(c, CHART_Y, "width", "m", CHART_LINEAR);
+    CHECK(chart_axis_categories(c, CHART_X, cats, 3) == 0, "categories refused");
+    chart_axis_range(c, CHART_Y, 0, 4);
+    CHECK(chart_add_bars(c, "bars", x, y, 3, 0.5) >= 0, "bars");
+    char *svg = NULL;
+    CHECK(chart_render_svg(c, 500, 300, &svg) == 0, "categories svg");
+    CHECK(svg && strstr(svg, ">first<") && strstr(svg, ">second<") && strstr(svg, ">third<"), "category labels in SVG");
+    free(svg);
+    chart_scene sc;
+    memset(&sc, 0, sizeof sc);
+    CHECK(chart_layout(c, 500, 300, &sc) == 0, "layout");
+    char p[4096];
+    snprintf(p, sizeof p, "%s/cat.png", dir);
+    CHECK(chart_render_png(c, 500, 300, 1.0, p) == 0, "categories png");
+    image im;
+    if (read_png(p, &im) == 0) {
+        double sx = (sc.px1 - sc.px0) / 3.0, sy = (sc.py1 - sc.py0) / 4.0;
+        /* inside bar 3 (x = 3, y = 1.5) blue; above bar 2 at its centre (x = 2, y = 3.5) pure white: no grid */
+        CHECK(blue_near(&im, sc.px0 + (3 - 0.5) * sx, sc.py1 - 1.5 * sy, 1), "bar 3 not drawn");
+        int X = (int)floor(sc.px0 + (2 - 0.5) * sx), Y = (int)floor(sc.py1 - 3.5 * sy);
+        const unsigned char *q = im.px + 3 * ((size_t)Y * im.w + X);
+        CHECK(q[0] == 255 && q[1] == 255 && q[2] == 255, "vertical grid or ink above bar 2: %d %d %d", q[0], q[1], q[2]);
+        /* between bars 1 and 2 (x = 1.5, y = 0.5) no bar: width 0.5 leaves 1.25..1.75 empty */
+        CHECK(!blue_near(&im, sc.px0 + (1.5 - 0.5) * sx, sc.py1 - 0.5 * sy, 1), "bar drawn between categories");
+        free(im.px);
+    } else {
+        CHECK(0, "decode %s", p);
+    }
+    chart_scene_free(&sc);
+    chart_free(c);
+    c = chart_new("bad");
+    CHECK(chart_axis_categories(c, CHART_X, cats, 0) != 0, "0 categories accepted");
+    chart_axis(c, CHART_Y, "y", "", CHART_LOG10);
+    CHECK(chart_axis_categories(c, CHART_Y, cats, 3) != 0, "categories on a log axis accepted");
+    chart_free(c);
+}
+
 static void test_format_font(void)
 {
     char b[64];
@@ -225,6 +270,7 @@ int main(int argc, char **argv)
     test_svg(argv[1], update);
     test_png(argv[2]);
     test_heatmap_log(argv[2]);
+    test_categories(argv[2]);
     if (failures) { fprintf(stderr, "chart: %d failure(s)\n", failures); return 1; }
     printf("chart: all tests passed\n");
     return 0;

@@ -1,0 +1,1 @@
+$FAIRWAY chart sim-cost $FIX/campha/case.json -o $OUT/c.svg

@@ -1,0 +1,1 @@
+$FAIRWAY chart sim-convergence $FIX/campha/results/simulate.json -o $OUT/c.svg && cat $OUT/c.svg
