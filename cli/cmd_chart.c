@@ -352,16 +352,24 @@ static int chart_response(const char *in, double kc_max, chart **out)
         for (size_t i = 0; i < n; i++) sw[i] = fw_spectrum_eval(&tc.sea, tc.grid.omega[i]);
         char title[200], note[200];
         snprintf(title, sizeof title, "Wave and response spectra at the critical point, segment 0 (%s)", tc.rao_name);
+        /* The response is often orders of magnitude below the wave spectrum: the y axis is the
+         * response's, and the wave spectrum is drawn scaled to the response's peak (dashed). */
+        double swmax = 0.0, srmax = 0.0;
+        for (size_t i = 0; i < n; i++) { swmax = fmax(swmax, sw[i]); srmax = fmax(srmax, sr[i]); }
+        double f = (swmax > 0.0 && srmax > 0.0) ? srmax / swmax : 1.0;
+        for (size_t i = 0; i < n; i++) sw[i] *= f;
+        char wlabel[96];
+        snprintf(wlabel, sizeof wlabel, "wave S\xCE\xB7(\xCF\x89) \xC3\x97 %.3g (scaled to the response peak)", f);
         c = chart_new(title);
         bad = !c;
         bad = bad || chart_axis(c, CHART_X, "\xCF\x89", "rad/s", CHART_LINEAR);
-        bad = bad || chart_axis(c, CHART_Y, "S", "m\xC2\xB2\xC2\xB7s/rad", CHART_LINEAR);
-        bad = bad || chart_add_line(c, "wave S\xCE\xB7(\xCF\x89)", tc.grid.omega, sw, n) < 0;
-        bad = bad || chart_add_line(c, "response |Hz|\xC2\xB2 S\xCE\xB7", tc.grid.omega, sr, n) < 0;
+        bad = bad || chart_axis(c, CHART_Y, "S_r", "m\xC2\xB2\xC2\xB7s/rad", CHART_LINEAR);
+        int ir = bad ? -1 : chart_add_line(c, "response S_r = |Hz|\xC2\xB2 S\xCE\xB7", tc.grid.omega, sr, n);
+        int iw = ir < 0 ? -1 : chart_add_line(c, wlabel, tc.grid.omega, sw, n);
+        bad = bad || ir < 0 || iw < 0 || chart_series_style(c, iw, 6, 1, 1.2) < 0;
         snprintf(note, sizeof note, "Hs = %.2f m, %.1f kn, h = %.2f m\nsignificant motion 4 sqrt(m0) = %.3f m", tc.sea.hs,
                  tc.tc.speed_m_s / FW_KNOT_M_S, depth, resp.significant_m);
-        double ymax = 0.0;
-        for (size_t i = 0; i < n; i++) ymax = fmax(ymax, sw[i]);
+        double ymax = srmax > 0.0 ? srmax : 1.0;
         bad = bad || chart_annotate(c, tc.grid.omega[n / 2], 0.8 * ymax, note, CHART_ANCHOR_START) < 0;
     }
     fw_transit_tf_free(tf);

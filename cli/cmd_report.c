@@ -191,6 +191,8 @@ static int write_text(const char *path, const char *text, size_t n)
 /* ------------------------------------------------------------ project */
 
 enum { SRC_TRANSIT = 0, SRC_POLICY, SRC_GUIDELINE, SRC_SIMULATION, SRC_N };
+/* Charts drawn from a command's results rather than from a case (chart_spec.source). */
+enum { SRC_OPTIMIZE_JSON = SRC_N, SRC_SIMULATE_JSON };
 static const char *const src_key[SRC_N] = {"transit", "policy", "guideline", "simulation"};
 
 typedef struct project {
@@ -280,6 +282,8 @@ static int project_load(const char *file, project *p)
  * More kinds (simulation, guideline) are added here. */
 typedef struct chart_spec {
     const char *kind;
+    const char *name;  /* file name and id (NULL: the kind) */
+    const char *opt;   /* one extra option of fairway chart (NULL: none) */
     int source;
     const char *section;
     const char *caption;
@@ -287,12 +291,20 @@ typedef struct chart_spec {
 } chart_spec;
 
 static const chart_spec charts[] = {
-    {"spectrum", SRC_TRANSIT, "transit", "Wave spectrum of the design sea state (modified Pierson-Moskowitz, Eq. 5.38)", 0},
-    {"response", SRC_TRANSIT, "transit", "Wave spectrum and response spectrum |H_z|^2 S of the critical point (Eq. 5.4-5.7)", 0},
-    {"ptouch", SRC_TRANSIT, "transit", "P(touch) of the critical segment against the clearance (Eq. 5.24-5.25, 6.4-6.6)", 1},
-    {"policy", SRC_POLICY, "policy", "Entrance policy over Hs x Tz (Ch. 5.4.1, Table 5.2)", 0},
-    {"beta-hs", SRC_POLICY, "policy", "Minimum safe clearance beta / Hs against Tz (Fig. 5.16)", 0},
-    {"depth-ratio", SRC_POLICY, "policy", "Required water depth / draft against Tz (Fig. 5.15)", 0},
+    {"spectrum", NULL, NULL, SRC_TRANSIT, "transit", "Wave spectrum of the design sea state (modified Pierson-Moskowitz, Eq. 5.38)", 0},
+    {"response", NULL, NULL, SRC_TRANSIT, "transit", "Wave spectrum and response spectrum |H_z|^2 S of the critical point (Eq. 5.4-5.7)", 0},
+    {"ptouch", NULL, NULL, SRC_TRANSIT, "transit", "P(touch) of the critical segment against the clearance (Eq. 5.24-5.25, 6.4-6.6)", 1},
+    {"policy", NULL, NULL, SRC_POLICY, "policy", "Entrance policy over Hs x Tz (Ch. 5.4.1, Table 5.2)", 0},
+    {"beta-hs", NULL, NULL, SRC_POLICY, "policy", "Minimum safe clearance beta / Hs against Tz (Fig. 5.16)", 0},
+    {"depth-ratio", NULL, NULL, SRC_POLICY, "policy", "Required water depth / draft against Tz (Fig. 5.15)", 0},
+    {"guideline-width", NULL, NULL, SRC_GUIDELINE, "guidelines", "Channel width by guideline method (Ch. 2.3)", 0},
+    {"guideline-depth", NULL, NULL, SRC_GUIDELINE, "guidelines", "Channel depth by guideline method (Ch. 2.3)", 0},
+    {"sim-waiting", NULL, NULL, SRC_OPTIMIZE_JSON, "simulation", "Mean waiting time per ship against ships per year, a line per bed level, at the largest speed (Fig. 6.10)", 0},
+    {"sim-opcost", NULL, NULL, SRC_OPTIMIZE_JSON, "simulation", "Operation cost (waiting + top-up loading) against ships per year, at the largest speed (Fig. 6.11)", 0},
+    {"sim-cost", NULL, NULL, SRC_OPTIMIZE_JSON, "simulation", "Total cost of one simulated period against bed level, a line per traffic level, at the largest speed (Fig. 6.12)", 0},
+    {"sim-cost", "sim-cost-npv", "--npv", SRC_OPTIMIZE_JSON, "simulation", "Present value of dredging and operation over the project life against bed level, at the largest speed", 0},
+    {"sim-tide", NULL, NULL, SRC_OPTIMIZE_JSON, "simulation", "Generated water levels against the tide statistics of Table 6.1 (Ch. 6.3.3)", 0},
+    {"sim-convergence", NULL, NULL, SRC_SIMULATE_JSON, "simulation", "Running mean of the waiting time against the number of replications, the case's scenario (Fig. 6.9)", 0},
 };
 
 /* ------------------------------------------------------------ the command */
@@ -544,7 +556,8 @@ int cmd_report(int argc, char **argv)
     }
 
     /* the computations: the CLI's own commands, their JSON gathered into results.json */
-    char f_ukc[1024], f_pol[1024], f_gl[1024], f_opt[1024];
+    char f_ukc[1024], f_pol[1024], f_gl[1024], f_opt[1024], f_sim[1024];
+    snprintf(f_sim, sizeof f_sim, "%s/simulate.json", wdata);
     snprintf(f_ukc, sizeof f_ukc, "%s/ukc.json", wdata);
     snprintf(f_pol, sizeof f_pol, "%s/policy.json", wdata);
     snprintf(f_gl, sizeof f_gl, "%s/guideline.json", wdata);
@@ -581,6 +594,9 @@ int cmd_report(int argc, char **argv)
         if ((rc = run(cmd_optimize, reps ? 9 : 7, a))) goto fail;
         if ((rc = attach_json(results, "simulation_case", p.path[SRC_SIMULATION])) || (rc = attach_json(results, "optimize", f_opt)))
             goto fail;
+        progress(quiet, "the case's scenario and its convergence (fairway simulate %s)", p.path[SRC_SIMULATION]);
+        const char *b[] = {"simulate", p.path[SRC_SIMULATION], "-o", f_sim, "--quiet", "--threads", sthr, "--replications", sreps};
+        if ((rc = run(cmd_simulate, reps ? 9 : 7, b)) || (rc = attach_json(results, "simulate", f_sim))) goto fail;
         attach_climate(results, p.path[SRC_SIMULATION]);
     }
 
@@ -590,10 +606,14 @@ int cmd_report(int argc, char **argv)
         cJSON *cl = cJSON_AddArrayToObject(results, "charts");
         for (size_t i = 0; i < sizeof charts / sizeof charts[0]; i++) {
             const chart_spec *c = &charts[i];
-            if (!p.path[c->source]) continue;
+            const char *src = c->source < SRC_N          ? p.path[c->source]
+                              : c->source == SRC_OPTIMIZE_JSON ? (p.path[SRC_SIMULATION] ? f_opt : NULL)
+                                                               : (p.path[SRC_SIMULATION] ? f_sim : NULL);
+            const char *name = c->name ? c->name : c->kind;
+            if (!src) continue;
             char svg[1024], png[1024];
-            snprintf(svg, sizeof svg, "%s/%s.svg", wcharts, c->kind);
-            snprintf(png, sizeof png, "%s/%s.png", wcharts, c->kind);
+            snprintf(svg, sizeof svg, "%s/%s.svg", wcharts, name);
+            snprintf(png, sizeof png, "%s/%s.png", wcharts, name);
             char kcmax[32] = "", caption[512];
             snprintf(caption, sizeof caption, "%s", c->caption);
             if (c->zoom_beta) {
@@ -607,35 +627,39 @@ int cmd_report(int argc, char **argv)
                              c->caption, m, k->valuedouble);
                 }
             }
-            const char *a1[] = {"chart", c->kind, p.path[c->source], "-o", svg, "--kc-max", kcmax};
-            const char *a2[] = {"chart", c->kind, p.path[c->source], "-o", png, "--scale", "2", "--kc-max", kcmax};
-            if ((rc = run(cmd_chart, kcmax[0] ? 7 : 5, a1)) || (rc = run(cmd_chart, kcmax[0] ? 9 : 7, a2))) goto fail;
+            const char *a1[8] = {"chart", c->kind, src, "-o", svg}, *a2[10] = {"chart", c->kind, src, "-o", png, "--scale", "2"};
+            int n1 = 5, n2 = 7;
+            if (kcmax[0]) { a1[n1++] = a2[n2++] = "--kc-max"; a1[n1++] = a2[n2++] = kcmax; }
+            if (c->opt) a1[n1++] = a2[n2++] = c->opt;
+            if ((rc = run(cmd_chart, n1, a1)) || (rc = run(cmd_chart, n2, a2))) goto fail;
             char *text = cli_read_file(svg, NULL);
             if (!text) { rc = EXIT_COMPUTE; goto fail; }
             const char *s = strstr(text, "<svg");
             rb_str(&figs, "<figure class=\"chart\" data-section=\"");
             rb_html(&figs, c->section);
             rb_str(&figs, "\" id=\"chart-");
-            rb_html(&figs, c->kind);
+            rb_html(&figs, name);
             rb_str(&figs, "\">");
             /* ids are per document: the clip path of each inline chart gets its own */
             char clip[96];
-            snprintf(clip, sizeof clip, "fw-plot-%s", c->kind);
+            snprintf(clip, sizeof clip, "fw-plot-%s", name);
             rb_replace(&figs, s ? s : text, "fw-plot", clip);
             rb_str(&figs, "<figcaption>");
             rb_html(&figs, caption);
             rb_str(&figs, " <a href=\"charts/");
-            rb_html(&figs, c->kind);
+            rb_html(&figs, name);
             rb_str(&figs, ".png\">PNG</a> <a href=\"charts/");
-            rb_html(&figs, c->kind);
+            rb_html(&figs, name);
             rb_str(&figs, ".svg\">SVG</a></figcaption></figure>\n");
             free(text);
             cJSON *e = cJSON_CreateObject();
             cJSON_AddStringToObject(e, "kind", c->kind);
+            cJSON_AddStringToObject(e, "name", name);
             cJSON_AddStringToObject(e, "section", c->section);
             cJSON_AddStringToObject(e, "caption", caption);
             if (kcmax[0]) cJSON_AddNumberToObject(e, "kc_max_m", atof(kcmax));
-            cJSON_AddStringToObject(e, "source", src_key[c->source]);
+            cJSON_AddStringToObject(e, "source", c->source < SRC_N ? src_key[c->source]
+                                                 : c->source == SRC_OPTIMIZE_JSON ? "optimize" : "simulate");
             cJSON_AddItemToArray(cl, e);
         }
     }
