@@ -182,3 +182,10 @@ uninstall:
 ## clean: remove build/
 clean:
 	rm -rf build fairway
+
+# ---- strip theory validation (issue 7; helper "strip") ----
+# tools/compare_strip.c: the S175 strip-theory transfer functions beside VERES and PDStrip
+# (fixtures/rao), printed as Markdown for docs/strip_theory.md. Run from the repo root:
+#   make BUILD=build/fftw build/fftw/compare_strip && build/fftw/compare_strip [N_STATIONS [N_PANELS]]
+$(BUILD)/compare_strip: tools/compare_strip.c $(LIB) $(HEADERS)
+	$(CC) $(CPPFLAGS) $(ALL_CFLAGS) -o $@ $< $(LIB) $(LDLIBS_CORE)

@@ -17,6 +17,7 @@ static const char main_help[] =
     "  psd RECORDS.csv --dt S  Welch PSD of an ensemble of records, bandwidth, Eq. 4.7 error\n"
     "  synth CASE.json ...     Gaussian records of a sea state (CSV)\n"
     "  motion CASE.json        transfer function and response of the ship's critical point\n"
+    "  rao CASE.json -o F      the case's heave/pitch transfer functions (strip theory) as a table\n"
     "  ukc CASE.json           probability of touching the bottom in a transit, minimum safe UKC\n"
     "  policy CASE.json        entrance policy over Hs x Tz: allowed, beta/Hs, depth/draft, max draft\n"
     "  simulate CASE.json      lifetime simulation of one scenario: waiting, top-ups, costs (Ch. 6)\n"
@@ -32,6 +33,8 @@ static const char main_help[] =
     "Exit status: 0 success, 1 failure while computing, 2 bad usage or bad input.\n"
     "Units are SI; every JSON field name carries its unit (hs_m, tz_s, omega_rad_s).\n";
 
+int cmd_rao(int argc, char **argv); /* cli/cmd_rao.c */
+
 struct command {
     const char *name;
     int (*fn)(int, char **);
@@ -42,6 +45,7 @@ static const struct command commands[] = {
     {"psd", cmd_psd},
     {"synth", cmd_synth},
     {"motion", cmd_motion},
+    {"rao", cmd_rao},
     {"ukc", cmd_ukc},
     {"policy", cmd_policy},
     {"simulate", cmd_simulate},

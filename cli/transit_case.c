@@ -1,6 +1,8 @@
 /* Parsing of a transit case (docs/formats.md, "Transit case"). */
 #include "transit_case.h"
 
+#include "hull_case.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -31,6 +33,10 @@ void transit_case_free(transit_case *c)
     free(c->seg_names);
     fw_rao_table_free(c->table);
     fw_rao_source_free(c->src);
+    fw_hull_free(c->hull);
+    free(c->strip_omega);
+    free(c->strip_depth);
+    free(c->strip_heading);
     case_grid_free(&c->grid);
     memset(c, 0, sizeof *c);
 }
@@ -165,6 +171,8 @@ static int load_table(const char *file, const char *where, const char *path, con
     return 0;
 }
 
+static int parse_strip(const char *file, const cJSON *root, const cJSON *o, transit_case *c);
+
 static int parse_rao(const char *file, const cJSON *root, transit_case *c)
 {
     const cJSON *o = NULL;
@@ -173,13 +181,14 @@ static int parse_rao(const char *file, const cJSON *root, transit_case *c)
     snprintf(c->rao_name, sizeof c->rao_name, "closed-form");
     c->rao_kind = TC_RAO_CLOSED;
     if (!o) return 0;
-    static const char *const keys[] = {"source", "file", "files", NULL};
-    if ((rc = cli_check_keys(file, o, "rao", keys))) return rc;
     const char *src = NULL;
     if ((rc = cli_get_string(file, o, "rao", "source", 1, &src))) return rc;
+    if (strcmp(src, "strip") == 0) return parse_strip(file, root, o, c);
+    static const char *const keys[] = {"source", "file", "files", NULL};
+    if ((rc = cli_check_keys(file, o, "rao", keys))) return rc;
     if (strcmp(src, "closed-form") == 0) return 0;
     if (strcmp(src, "veres") && strcmp(src, "table") && strcmp(src, "pdstrip")) {
-        cli_error("%s: rao.source: unknown source '%s' (expected closed-form, veres, table or pdstrip)", file, src);
+        cli_error("%s: rao.source: unknown source '%s' (expected closed-form, veres, table, pdstrip or strip)", file, src);
         return EXIT_USAGE;
     }
     snprintf(c->rao_name, sizeof c->rao_name, "%s", src);
@@ -229,6 +238,176 @@ static int parse_rao(const char *file, const cJSON *root, transit_case *c)
     return 0;
 }
 
+
+/* ------------------------------------------------------------ source "strip" (docs/strip_theory.md) */
+
+#define STRIP_OMEGA_MIN 0.1
+#define STRIP_OMEGA_MAX 2.5
+#define STRIP_OMEGA_N 48
+#define STRIP_MIN_STATIONS 30
+#define STRIP_RESAMPLE 41
+
+static int parse_strip(const char *file, const cJSON *root, const cJSON *o, transit_case *c)
+{
+    static const char *const keys[] = {"source", "hull", "kyy_m", "lcg_m", "vcg_m", "n_panels", "n_stations", "omega_rad_s", NULL};
+    int rc = cli_check_keys(file, o, "rao", keys);
+    if (rc) return rc;
+    snprintf(c->rao_name, sizeof c->rao_name, "strip");
+    c->rao_kind = TC_RAO_TABLE;
+    c->is_strip = 1;
+    (void)root;
+    if ((rc = hull_case_load(file, "rao.hull", cJSON_GetObjectItemCaseSensitive(o, "hull"), &c->tc.ship, &c->hull))) return rc;
+    size_t nst = 0;
+    int have_nst = 0;
+    if ((rc = cli_get_count(file, o, "rao", "n_stations", 0, 3, 1000, &nst, &have_nst))) return rc;
+    if (!have_nst && fw_hull_n_stations(c->hull) < STRIP_MIN_STATIONS) nst = STRIP_RESAMPLE;
+    if (nst) {
+        fw_error err = {0};
+        fw_hull *r = fw_hull_resample(c->hull, nst, &err);
+        if (!r) return cli_core_error(file, "rao", &err);
+        fw_hull_free(c->hull);
+        c->hull = r;
+    }
+    fw_strip_ship *s = &c->strip_ship;
+    fw_strip_ship_init(s, c->hull, c->tc.ship.draft_m);
+    int got = 0;
+    double v = 0.0;
+    if ((rc = cli_get_number(file, o, "rao", "kyy_m", 0, &v, &got))) return rc;
+    if (got) s->kyy_m = v;
+    if (got && !(v > 0.0)) { cli_error("%s: rao.kyy_m: the pitch radius of gyration must be > 0, got %g", file, v); return EXIT_USAGE; }
+    if ((rc = cli_get_number(file, o, "rao", "lcg_m", 0, &v, &got))) return rc;
+    if (got) s->lcg_m = v;
+    if ((rc = cli_get_number(file, o, "rao", "vcg_m", 0, &v, &got))) return rc;
+    if (got) s->vcg_m = v;
+    if ((rc = cli_get_count(file, o, "rao", "n_panels", 0, 4, 400, &s->n_panels, NULL))) return rc;
+    double lo = STRIP_OMEGA_MIN, hi = STRIP_OMEGA_MAX;
+    size_t n = STRIP_OMEGA_N;
+    const cJSON *g = NULL;
+    if ((rc = cli_get_object(file, o, "rao", "omega_rad_s", 0, &g))) return rc;
+    if (g) {
+        static const char *const gk[] = {"min", "max", "n", NULL};
+        if ((rc = cli_check_keys(file, g, "rao.omega_rad_s", gk))) return rc;
+        if ((rc = cli_get_number(file, g, "rao.omega_rad_s", "min", 0, &lo, NULL))) return rc;
+        if ((rc = cli_get_number(file, g, "rao.omega_rad_s", "max", 0, &hi, NULL))) return rc;
+        if ((rc = cli_get_count(file, g, "rao.omega_rad_s", "n", 0, 2, 2000, &n, NULL))) return rc;
+        if (!(lo > 0.0 && hi > lo && hi <= 100.0)) {
+            cli_error("%s: rao.omega_rad_s: need 0 < min < max <= 100 rad/s, got %g..%g", file, lo, hi);
+            return EXIT_USAGE;
+        }
+    }
+    c->strip_omega = malloc(n * sizeof *c->strip_omega);
+    if (!c->strip_omega) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    fw_grid_uniform(lo, hi, n, c->strip_omega, NULL);
+    c->strip_n_omega = n;
+    return 0;
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Sorted distinct values (exact duplicates dropped). */
+static size_t uniq(double *v, size_t n)
+{
+    qsort(v, n, sizeof *v, cmp_dbl);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (m == 0 || v[i] != v[m - 1]) v[m++] = v[i];
+    return m;
+}
+
+/* Depth/draft ratios added as depth nodes when the case has a policy block (the level search). */
+static const double policy_ratios[] = {1.02, 1.05, 1.1, 1.2, 1.35, 1.5, 2.0, 3.0};
+
+/* Depth and heading nodes of the strip table: the case's segment depths at its water level and its heading,
+   plus, with a policy block, the policy headings and a range of depths for the level search. */
+static int strip_nodes(const char *file, const cJSON *root, transit_case *c)
+{
+    const size_t nr = sizeof policy_ratios / sizeof policy_ratios[0];
+    const cJSON *po = cJSON_GetObjectItemCaseSensitive(root, "policy");
+    const cJSON *ph = po ? cJSON_GetObjectItemCaseSensitive(po, "heading_deg") : NULL;
+    size_t nph = cJSON_IsArray(ph) ? (size_t)cJSON_GetArraySize(ph) : 0;
+    c->strip_depth = malloc((c->nseg + nr + 1) * sizeof *c->strip_depth);
+    c->strip_heading = malloc((nph + 1) * sizeof *c->strip_heading);
+    if (!c->strip_depth || !c->strip_heading) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    size_t nd = 0;
+    for (size_t i = 0; i < c->nseg; i++) c->strip_depth[nd++] = c->segs[i].depth_below_datum_m + c->tc.water_level_m;
+    if (po) {
+        for (size_t i = 0; i < nr; i++) c->strip_depth[nd++] = policy_ratios[i] * c->tc.ship.draft_m;
+        c->strip_depth[nd++] = INFINITY;
+    }
+    c->strip_n_depth = uniq(c->strip_depth, nd);
+    size_t nh = 0;
+    c->strip_heading[nh++] = c->heading_deg * PI / 180.0;
+    for (const cJSON *h = ph ? ph->child : NULL; h; h = h->next)
+        if (cJSON_IsNumber(h) && h->valuedouble >= 0.0 && h->valuedouble <= 180.0) c->strip_heading[nh++] = h->valuedouble * PI / 180.0;
+    c->strip_n_heading = uniq(c->strip_heading, nh);
+    (void)file;
+    return 0;
+}
+
+/* Report a strip error with its field under the case's path. */
+static int strip_error(const char *file, const fw_error *err)
+{
+    const char *f = err->field;
+    if (!strcmp(f, "draft_m")) return cli_core_error(file, "ship", err);
+    if (!strcmp(f, "depth_m")) {
+        cli_error("%s: channel.segments: depth_m: %s (depth below datum + water_level_m)", file, err->message);
+        return EXIT_USAGE;
+    }
+    if (!strcmp(f, "speed_kn")) return cli_core_error(file, "transit", err);
+    if (!strcmp(f, "heading_deg")) return cli_core_error(file, "sea", err);
+    return cli_core_error(file, "rao", err);
+}
+
+fw_strip_factory *transit_case_strip_factory(const transit_case *c, fw_error *err)
+{
+    if (!c->is_strip) {
+        fw_error_set(err, FW_EINVAL, "rao", "the case's transfer-function source is not strip");
+        return NULL;
+    }
+    /* the case's depth nodes plus the policy range (h/T of the case's draft) and deep water */
+    const size_t nr = sizeof policy_ratios / sizeof policy_ratios[0];
+    double *d = malloc((c->strip_n_depth + nr + 1) * sizeof *d);
+    if (!d) {
+        fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
+        return NULL;
+    }
+    size_t nd = 0;
+    for (size_t i = 0; i < c->strip_n_depth; i++) d[nd++] = c->strip_depth[i];
+    for (size_t i = 0; i < nr; i++) d[nd++] = policy_ratios[i] * c->tc.ship.draft_m;
+    d[nd++] = INFINITY;
+    nd = uniq(d, nd);
+    double sp = c->tc.speed_m_s;
+    fw_strip_grid g = {&sp, 1, c->strip_heading, c->strip_n_heading, c->strip_omega, c->strip_n_omega, d, nd};
+    fw_strip_factory *f = fw_strip_factory_new(&c->strip_ship, &g, 0, err);
+    free(d);
+    /* drafts on nodes 2% of the case's draft apart, interpolated between (a draft search visits many) */
+    if (f && fw_strip_factory_set_draft_step(f, 0.02 * c->tc.ship.draft_m, err) != FW_OK) {
+        fw_strip_factory_free(f);
+        return NULL;
+    }
+    return f;
+}
+
+static int strip_table(transit_case *c)
+{
+    double sp = c->tc.speed_m_s;
+    fw_strip_grid g = {&sp, 1, c->strip_heading, c->strip_n_heading, c->strip_omega, c->strip_n_omega, c->strip_depth,
+                       c->strip_n_depth};
+    fw_error err = {0};
+    if (fw_strip_compute(&c->strip_ship, &g, &c->table, NULL, &c->strip_info, &err) != FW_OK) return strip_error(c->file, &err);
+    snprintf(c->table->ship, sizeof c->table->ship, "case");
+    if (c->strip_info.n_regularised)
+        transit_case_warn(c, "strip: %zu of %zu transfer-function points have |omega_e| < 2U/L = %.3g rad/s and were solved at that encounter frequency (regularised, docs/strip_theory.md)",
+                          c->strip_info.n_regularised, c->strip_info.n_points, c->strip_info.omega_reg_rad_s);
+    if (c->strip_info.n_near_irregular)
+        transit_case_warn(c, "strip: %zu section solutions lie near an irregular frequency", c->strip_info.n_near_irregular);
+    return 0;
+}
+
 fw_rao_source *transit_case_source_for(const transit_case *c, const fw_ship *ship, fw_error *err)
 {
     if (c->rao_kind == TC_RAO_TABLE) return fw_rao_source_from_table(c->table, err);
@@ -236,7 +415,9 @@ fw_rao_source *transit_case_source_for(const transit_case *c, const fw_ship *shi
     return fw_rao_closed_form_new(&cs, err);
 }
 
-int transit_case_load(const char *file, transit_case *c)
+int transit_case_load(const char *file, transit_case *c) { return transit_case_load_ex(file, c, 0); }
+
+int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
 {
     memset(c, 0, sizeof *c);
     c->file = file;
@@ -324,7 +505,10 @@ int transit_case_load(const char *file, transit_case *c)
             }
         } else {
             double lo = 0.05, hi = 3.0;
-            if (c->table) {
+            if (c->is_strip) {
+                lo = c->strip_omega[0];
+                hi = c->strip_omega[c->strip_n_omega - 1];
+            } else if (c->table) {
                 lo = c->table->omega_rad_s[0];
                 hi = c->table->omega_rad_s[c->table->n_omega - 1];
             }
@@ -336,6 +520,7 @@ int transit_case_load(const char *file, transit_case *c)
             else fw_grid_uniform(lo, hi, c->grid.n, c->grid.omega, NULL);
         }
     }
+    if (!rc && c->is_strip) rc = strip_nodes(file, root, c);
     cJSON_Delete(root);
     if (rc) { transit_case_free(c); return rc; }
     c->file = file;
@@ -346,6 +531,11 @@ int transit_case_load(const char *file, transit_case *c)
         cli_error("%s: transit.duration_s: needed when transit.speed_kn is 0", file);
         transit_case_free(c);
         return EXIT_USAGE;
+    }
+    if (c->is_strip) {
+        c->strip_ship.draft_m = c->tc.ship.draft_m;
+        if (flags & TC_LOAD_NO_STRIP_TABLE) return 0;
+        if ((rc = strip_table(c))) { transit_case_free(c); return rc; }
     }
     fw_error err = {0};
     c->src = transit_case_source_for(c, &c->tc.ship, &err);

@@ -3,6 +3,8 @@
 #define FAIRWAY_CLI_TRANSIT_CASE_H
 
 #include "case.h"
+#include "fairway/hull.h"
+#include "fairway/strip.h"
 
 #define TC_WARN_MAX 8
 
@@ -26,12 +28,31 @@ typedef struct transit_case {
     case_grid grid;
     double table_depth_min, table_depth_max; /* depth range of a table (INFINITY = deep only) */
     int table_has_depth;
+    /* source "strip" (rao_kind is TC_RAO_TABLE: the table computed for the case's grids) */
+    int is_strip;
+    fw_hull *hull;             /* owned */
+    fw_strip_ship strip_ship;  /* hull, draft and mass properties of the case */
+    double *strip_omega;       /* the strip table's frequency grid (owned) */
+    size_t strip_n_omega;
+    double *strip_depth;       /* depth nodes (owned): the case's depths (+ policy range) */
+    size_t strip_n_depth;
+    double *strip_heading;     /* heading nodes [rad] (owned) */
+    size_t strip_n_heading;
+    fw_strip_info strip_info;  /* of the case's table */
     char warnings[TC_WARN_MAX][256];
     int nwarn;
 } transit_case;
 
 /* Parse and validate everything; prints a named error and returns an exit status on failure. */
 int transit_case_load(const char *file, transit_case *c);
+/* Flags of transit_case_load_ex. */
+#define TC_LOAD_NO_STRIP_TABLE 1u /* source strip: parse (hull included) but compute no table; c->src stays NULL */
+int transit_case_load_ex(const char *file, transit_case *c, unsigned flags);
+/* A strip factory (fairway/strip.h) on the case's strip grids (speed, headings, frequencies; depths:
+ * the case's plus h/T = 1.02..3 of the case's draft and deep water): for callers that vary the draft
+ * or the water level (policy, simulate). The draft of each call is computed exactly and cached.
+ * NULL (err filled) if the case's source is not strip. Free with fw_strip_factory_free. */
+fw_strip_factory *transit_case_strip_factory(const transit_case *c, fw_error *err);
 void transit_case_free(transit_case *c);
 /* Add a warning (also printed on stderr). */
 void transit_case_warn(transit_case *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -1,0 +1,1 @@
+"$FAIRWAY" rao "$FIX/cases/strip_small.json" -o t.csv --chart t.svg && grep -o "Transfer functions (strip), depth 14.00 m (h/T = 1.47)" t.svg && grep -o "|[a-z]*| 10 kn 180" t.svg && echo "csv rows at 10 kn: $(grep -c "^10," t.csv)"

@@ -1,0 +1,1 @@
+"$FAIRWAY" ukc "$FIX/cases/bad_strip/unknown_key.json"

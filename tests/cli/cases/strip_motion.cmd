@@ -1,0 +1,1 @@
+"$FAIRWAY" motion "$FIX/cases/strip_small.json" --segment 1

@@ -1,0 +1,1 @@
+"$FAIRWAY" ukc "$FIX/cases/campha_strip_small.json"

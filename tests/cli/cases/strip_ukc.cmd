@@ -1,0 +1,1 @@
+"$FAIRWAY" ukc "$FIX/cases/strip_small.json"
