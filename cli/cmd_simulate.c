@@ -274,9 +274,10 @@ static int parse_case(const char *file, sim_case *c)
         rc = EXIT_USAGE;
         goto done;
     }
-    /* the RAO source, as fairway ukc reads it (closed-form, veres, table, pdstrip) */
+    /* the RAO source, as fairway ukc reads it (closed-form, veres, table, pdstrip, strip) */
+    c->rao.tc.ship = c->ship; /* a strip hull "particulars" is made from the ship */
     if ((rc = transit_case_parse_rao(file, root, &c->rao))) goto done;
-    if (c->rao.rao_kind == TC_RAO_TABLE) {
+    if (c->rao.rao_kind == TC_RAO_TABLE && !c->rao.is_strip) {
         fw_error err = {0};
         c->rao_src = fw_rao_source_from_table(c->rao.table, &err);
         if (!c->rao_src) { rc = cli_core_error(file, "rao", &err); goto done; }
@@ -385,6 +386,204 @@ static int parse_case(const char *file, sim_case *c)
 done:
     cJSON_Delete(root);
     return rc;
+}
+
+
+/* The strip source (docs/strip_theory.md) in a simulation: one table, computed before the runs, for
+ * every speed of the case and its grid, headings from beam to head seas (the climate's directions fold
+ * into 90..180 deg for the Cam Pha approach; others are interpolated or refused by the table), and
+ * water depths on h/T nodes that bracket every depth the bed levels and the tide can give, at the
+ * design draft. Lighter drafts (partial loading) use the design draft's transfer functions
+ * (interpolated at their own h/T): an approximation stated in docs/simulation.md. */
+typedef struct strip_job {
+    const fw_strip_ship *ship;
+    fw_strip_grid g; /* one speed */
+    fw_rao_table *t;
+    fw_strip_info info;
+    fw_error err;
+    int rc;
+} strip_job;
+
+static void *strip_worker(void *arg)
+{
+    strip_job *j = arg;
+    j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
+    return NULL;
+}
+
+/* fw_strip_compute with the speeds shared out over threads (each speed is independent), merged into one table. */
+static int strip_compute_threads(const fw_strip_ship *ship, const fw_strip_grid *g, size_t threads, fw_rao_table **out,
+                                 fw_strip_info *info, fw_error *err)
+{
+    if (threads <= 1 || g->n_speed <= 1) return fw_strip_compute(ship, g, out, NULL, info, err);
+    strip_job *j = calloc(g->n_speed, sizeof *j);
+    pthread_t *th = calloc(g->n_speed, sizeof *th);
+    int *started = calloc(g->n_speed, sizeof *started);
+    int rc = FW_OK;
+    if (!j || !th || !started) { free(j); free(th); free(started); return fw_error_set(err, FW_ENOMEM, NULL, "out of memory"); }
+    for (size_t s0 = 0; s0 < g->n_speed; s0 += threads) {
+        size_t s1 = s0 + threads < g->n_speed ? s0 + threads : g->n_speed;
+        for (size_t i = s0; i < s1; i++) {
+            j[i].ship = ship;
+            j[i].g = *g;
+            j[i].g.speed_m_s = &g->speed_m_s[i];
+            j[i].g.n_speed = 1;
+            started[i] = i > s0 && pthread_create(&th[i], NULL, strip_worker, &j[i]) == 0;
+        }
+        strip_worker(&j[s0]);
+        for (size_t i = s0 + 1; i < s1; i++) {
+            if (started[i]) pthread_join(th[i], NULL);
+            else strip_worker(&j[i]);
+        }
+    }
+    for (size_t i = 0; i < g->n_speed && rc == FW_OK; i++)
+        if (j[i].rc != FW_OK) { rc = j[i].rc; *err = j[i].err; }
+    fw_rao_table *t = NULL;
+    if (rc == FW_OK) {
+        t = fw_rao_table_copy(j[0].t, err);
+        fw_rao_table *m = t ? fw_rao_table_new(g->n_speed, t->n_heading, t->n_omega, t->n_depth, err) : NULL;
+        if (!m) rc = err->code ? err->code : FW_ENOMEM;
+        else {
+            /* grids and metadata of the first, every speed's values */
+            memcpy(m->heading_rad, t->heading_rad, t->n_heading * sizeof *m->heading_rad);
+            memcpy(m->omega_rad_s, t->omega_rad_s, t->n_omega * sizeof *m->omega_rad_s);
+            if (t->n_depth) memcpy(m->depth_m, t->depth_m, t->n_depth * sizeof *m->depth_m);
+            m->x_ref_m = t->x_ref_m;
+            memcpy(m->source, t->source, sizeof m->source);
+            memcpy(m->ship, t->ship, sizeof m->ship);
+            m->lpp_m = t->lpp_m; m->beam_m = t->beam_m; m->draft_m = t->draft_m; m->gravity_m_s2 = t->gravity_m_s2;
+            size_t nd = t->n_depth ? t->n_depth : 1;
+            for (size_t is = 0; is < g->n_speed; is++) {
+                m->speed_m_s[is] = g->speed_m_s[is];
+                for (size_t id = 0; id < nd; id++)
+                    for (size_t ih = 0; ih < t->n_heading; ih++)
+                        for (size_t iw = 0; iw < t->n_omega; iw++) {
+                            size_t a = fw_rao_table_index(j[is].t, id, 0, ih, iw), b = fw_rao_table_index(m, id, is, ih, iw);
+                            m->heave[b] = j[is].t->heave[a];
+                            m->pitch[b] = j[is].t->pitch[a];
+                        }
+            }
+            *info = j[0].info;
+            for (size_t is = 1; is < g->n_speed; is++) {
+                info->n_points += j[is].info.n_points;
+                info->n_regularised += j[is].info.n_regularised;
+            }
+            *out = m;
+        }
+        fw_rao_table_free(t);
+    }
+    for (size_t i = 0; i < g->n_speed; i++) fw_rao_table_free(j[i].t);
+    free(j);
+    free(th);
+    free(started);
+    return rc;
+}
+
+/* The strip table's depths start at 1.01 T: a shallower depth (the tide below the bed options' reach)
+ * leaves no clearance after squat, so the transit fails on clearance, not on its transfer functions.
+ * This view evaluates such depths at the table's shallowest node instead of refusing them. */
+typedef struct clamp_ctx {
+    fw_rao_source *inner;
+    double dmin;
+} clamp_ctx;
+
+static int clamp_eval(const void *ctx, const fw_rao_query *q, const double *omega, size_t n, fw_complex *heave,
+                      fw_complex *pitch, size_t *n_outside, fw_error *err)
+{
+    const clamp_ctx *k = ctx;
+    fw_rao_query q2 = *q;
+    if (q2.depth_m < k->dmin) q2.depth_m = k->dmin;
+    return k->inner->eval(k->inner->ctx, &q2, omega, n, heave, pitch, n_outside, err);
+}
+
+static void clamp_free(void *ctx)
+{
+    clamp_ctx *k = ctx;
+    if (k) fw_rao_source_free(k->inner);
+    free(k);
+}
+
+static fw_rao_source *clamp_source(fw_rao_source *inner, double dmin, fw_error *err)
+{
+    clamp_ctx *k = malloc(sizeof *k);
+    fw_rao_source *s = malloc(sizeof *s);
+    if (!k || !s) {
+        free(k);
+        free(s);
+        fw_rao_source_free(inner);
+        fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
+        return NULL;
+    }
+    k->inner = inner;
+    k->dmin = dmin;
+    *s = *inner;
+    s->ctx = k;
+    s->eval = clamp_eval;
+    s->ctx_free = clamp_free;
+    return s;
+}
+
+static int sim_strip_table(sim_case *c, size_t threads)
+{
+    double sp[SIM_MAX_GRID + 1];
+    size_t ns = 0;
+    sp[ns++] = c->speed_kn * FW_KNOT_M_S;
+    for (size_t i = 0; i < c->n_speed; i++) sp[ns++] = c->g_speed[i] * FW_KNOT_M_S;
+    for (size_t i = 1; i < ns; i++) /* sort and drop repeats */
+        for (size_t j = i; j > 0 && sp[j] < sp[j - 1]; j--) { double t = sp[j]; sp[j] = sp[j - 1]; sp[j - 1] = t; }
+    size_t m = 0;
+    for (size_t i = 0; i < ns; i++) if (m == 0 || sp[i] > sp[m - 1] * (1.0 + 1e-12)) sp[m++] = sp[i];
+    ns = m;
+    static const double head_deg[] = {90.0, 120.0, 150.0, 180.0};
+    double hd[sizeof head_deg / sizeof head_deg[0]];
+    for (size_t i = 0; i < sizeof hd / sizeof hd[0]; i++) hd[i] = head_deg[i] * PI / 180.0;
+    /* depth range: deepest and shallowest bed of any option, extreme levels of the tide */
+    double dmin = INFINITY, dmax = 0.0;
+    for (size_t i = 0; i < c->nseg; i++) {
+        double d = c->segs[i].depth_below_datum_m;
+        dmin = fmin(dmin, d);
+        dmax = fmax(dmax, d);
+        for (size_t b = 0; b < c->n_bed; b++) dmax = fmax(dmax, fmax(d, -c->g_bed[b]));
+        if (!isnan(c->bed_level_m)) dmax = fmax(dmax, fmax(d, -c->bed_level_m));
+    }
+    double lo = 0.0, hi = 0.0;
+    if (c->have_levels) {
+        lo = INFINITY;
+        hi = -INFINITY;
+        for (size_t i = 0; i < c->levels.n; i++) { lo = fmin(lo, c->levels.z_m[i]); hi = fmax(hi, c->levels.z_m[i]); }
+    } else {
+        double a = 0.0;
+        for (size_t i = 0; i < c->tide.n; i++) a += c->tide.c[i].amplitude_m;
+        double r = fabs(c->tide.residual.mean_m) + 8.0 * c->tide.residual.sd_m;
+        lo = c->tide.z0_m - a - r;
+        hi = c->tide.z0_m + a + r;
+    }
+    double T = c->ship.draft_m, rmin = (dmin + lo) / T, rmax = (dmax + hi) / T;
+    static const double ratio[] = {1.01, 1.05, 1.1, 1.2, 1.35, 1.55, 2.0, 3.0, 4.0};
+    const size_t nr = sizeof ratio / sizeof ratio[0];
+    double dep[sizeof ratio / sizeof ratio[0] + 1];
+    size_t nd = 0;
+    for (size_t i = 0; i < nr; i++) {
+        int below = i + 1 < nr && ratio[i + 1] <= rmin, above = i > 0 && ratio[i - 1] >= rmax;
+        if (!below && !above) dep[nd++] = ratio[i] * T;
+    }
+    if (rmax > ratio[nr - 1]) dep[nd++] = INFINITY; /* beyond h/T 4: up to deep water */
+    fw_strip_grid g = {sp, ns, hd, sizeof hd / sizeof hd[0], c->rao.strip_omega, c->rao.strip_n_omega, dep, nd};
+    fw_strip_ship ship = c->rao.strip_ship;
+    ship.draft_m = T;
+    fw_strip_info info;
+    fw_error err = {0};
+    fw_rao_table *t = NULL;
+    if (strip_compute_threads(&ship, &g, threads, &t, &info, &err) != FW_OK) return cli_core_error(c->file, "rao", &err);
+    fw_rao_source *ts = fw_rao_source_from_table(t, &err);
+    fw_rao_table_free(t);
+    c->rao_src = ts ? clamp_source(ts, dep[0], &err) : NULL;
+    if (!c->rao_src) return cli_core_error(c->file, "rao", &err);
+    c->rao.rao_kind = TC_RAO_TABLE;
+    if (info.n_regularised)
+        fprintf(stderr, "fairway: warning: %s: strip: %zu of %zu transfer-function points have |omega_e| < 2U/L and were blended to the quasi-static response (docs/strip_theory.md)\n",
+                c->file, info.n_regularised, info.n_points);
+    return 0;
 }
 
 /* ---- one scenario over replications, on T threads ---- */
@@ -914,7 +1113,7 @@ int cmd_simulate(int argc, char **argv)
     if (rc) return rc < 0 ? EXIT_OK : rc;
     sim_case *c = malloc(sizeof *c);
     if (!c) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    if ((rc = parse_case(op.in, c))) { sim_case_free(c); return rc; }
+    if ((rc = parse_case(op.in, c)) || (c->rao.is_strip && (rc = sim_strip_table(c, (size_t)op.threads)))) { sim_case_free(c); return rc; }
     size_t nrep = op.have_nrep ? op.nrep : c->replications;
     double seed = op.have_seed ? op.seed : c->seed;
     scen_result r;
@@ -950,7 +1149,7 @@ int cmd_optimize(int argc, char **argv)
     if (rc) return rc < 0 ? EXIT_OK : rc;
     sim_case *c = malloc(sizeof *c);
     if (!c) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    if ((rc = parse_case(op.in, c))) { sim_case_free(c); return rc; }
+    if ((rc = parse_case(op.in, c)) || (c->rao.is_strip && (rc = sim_strip_table(c, (size_t)op.threads)))) { sim_case_free(c); return rc; }
     if (!c->n_bed) { c->g_bed[0] = c->bed_level_m; c->n_bed = 1; }
     if (!c->n_speed) { c->g_speed[0] = c->speed_kn; c->n_speed = 1; }
     if (!c->n_ships) { c->g_ships[0] = c->ships_per_year; c->n_ships = 1; }
