@@ -188,9 +188,7 @@ static int policy_cells(transit_case *tc, double speed_kn, const double *hs, siz
     g.n_tz = nt;
     g.what = what;
     fw_error err = {0};
-    int rc = tc->rao_kind == TC_RAO_TABLE
-                 ? fw_policy_compute(&c, fw_rao_factory_shared, tc->src, &g, tc->alpha, tc->grid.omega, tc->grid.n, cells, &err)
-                 : fw_policy_compute(&c, fw_rao_factory_closed_form, NULL, &g, tc->alpha, tc->grid.omega, tc->grid.n, cells, &err);
+    int rc = transit_case_policy(tc, &c, &g, tc->alpha, cells, &err);
     return rc == FW_OK ? 0 : transit_case_core_error(tc, &err);
 }
 
@@ -301,9 +299,7 @@ static int chart_policy(const char *in, double kc_max, chart **out)
     g.draft_min_m = 0.6 * c0.ship.draft_m;
     g.draft_max_m = c0.ship.draft_m;
     fw_error err = {0};
-    rc = tc.rao_kind == TC_RAO_TABLE
-             ? fw_policy_compute(&c0, fw_rao_factory_shared, tc.src, &g, tc.alpha, tc.grid.omega, tc.grid.n, cells, &err)
-             : fw_policy_compute(&c0, fw_rao_factory_closed_form, NULL, &g, tc.alpha, tc.grid.omega, tc.grid.n, cells, &err);
+    rc = transit_case_policy(&tc, &c0, &g, tc.alpha, cells, &err);
     if (rc != FW_OK) rc = transit_case_core_error(&tc, &err);
     chart *c = NULL;
     int bad = 0;

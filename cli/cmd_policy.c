@@ -92,7 +92,7 @@ int cmd_policy(int argc, char **argv)
     }
     if (!in) { cli_error("policy: missing CASE.json (see fairway policy --help)"); return EXIT_USAGE; }
     transit_case c;
-    int rc = transit_case_load(in, &c);
+    int rc = transit_case_load_ex(in, &c, TC_LOAD_NO_STRIP_TABLE);
     if (rc) return rc;
     if (c.sea_params.kind != FW_SPECTRUM_PM_MODIFIED)
         transit_case_warn(&c, "the policy grid uses the modified Pierson-Moskowitz spectrum (Eq. 5.38) whatever sea.spectrum says");
@@ -144,9 +144,7 @@ int cmd_policy(int argc, char **argv)
     cells = calloc(ncell, sizeof *cells);
     if (!cells) { cli_error("out of memory"); rc = EXIT_COMPUTE; goto done; }
     fw_error err = {0};
-    int frc = c.rao_kind == TC_RAO_TABLE
-                  ? fw_policy_compute(&c.tc, fw_rao_factory_shared, c.src, &g, c.alpha, c.grid.omega, c.grid.n, cells, &err)
-                  : fw_policy_compute(&c.tc, fw_rao_factory_closed_form, NULL, &g, c.alpha, c.grid.omega, c.grid.n, cells, &err);
+    int frc = transit_case_policy(&c, &c.tc, &g, c.alpha, cells, &err);
     if (frc != FW_OK) {
         if (!strcmp(err.field, "hs_m") || !strcmp(err.field, "tz_s") || !strcmp(err.field, "draft_min_m") ||
             !strcmp(err.field, "draft_max_m"))

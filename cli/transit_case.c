@@ -568,3 +568,19 @@ int transit_case_core_error(const transit_case *c, const fw_error *err)
         where = "ship";
     return cli_core_error(c->file, where, err);
 }
+
+int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const fw_policy_grid *g, double alpha,
+                        fw_policy_cell *cells, fw_error *err)
+{
+    if (c->is_strip) {
+        /* draft-dependent transfer functions: one strip table per node draft (fw_rao_factory_strip) */
+        fw_strip_factory *sf = transit_case_strip_factory(c, err);
+        if (!sf) return err->code ? err->code : FW_ENOMEM;
+        int rc = fw_policy_compute(tc, fw_rao_factory_strip, sf, g, alpha, c->grid.omega, c->grid.n, cells, err);
+        fw_strip_factory_free(sf);
+        return rc;
+    }
+    if (c->rao_kind == TC_RAO_TABLE)
+        return fw_policy_compute(tc, fw_rao_factory_shared, c->src, g, alpha, c->grid.omega, c->grid.n, cells, err);
+    return fw_policy_compute(tc, fw_rao_factory_closed_form, NULL, g, alpha, c->grid.omega, c->grid.n, cells, err);
+}

@@ -67,4 +67,9 @@ int transit_case_core_error(const transit_case *c, const fw_error *err);
 /* Add c's warnings to a JSON array. */
 void transit_case_warnings_json(const transit_case *c, cJSON *arr);
 
+/* fw_policy_compute with the case's transfer functions: closed form per draft, a table shared by every
+ * draft, or strip theory recomputed at node drafts (transit_case_strip_factory). */
+int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const fw_policy_grid *g, double alpha,
+                        fw_policy_cell *cells, fw_error *err);
+
 #endif

@@ -511,6 +511,62 @@ size_t fw_strip_factory_computed(const fw_strip_factory *f) { return f ? f->comp
 
 const fw_strip_info *fw_strip_factory_info(const fw_strip_factory *f) { return f ? f->last : NULL; }
 
+/* The factory's table at draft s->draft_m on the factory's grid. Depth nodes at or below
+ * FACTORY_MIN_RATIO x draft (a deeper draft of a search) cannot be solved; they take the values of
+ * the depth FACTORY_MIN_RATIO x draft, so that every draft's table has the same grid (the draft
+ * interpolation needs it). Such depths leave less than 0.5% of the draft as clearance, which the
+ * transit refuses after squat anyway. */
+#define FACTORY_MIN_RATIO 1.005
+static int factory_compute(const fw_strip_factory *f, const fw_strip_ship *s, fw_rao_table **out, fw_strip_info *info,
+                           fw_error *err)
+{
+    const double dmin = FACTORY_MIN_RATIO * s->draft_m;
+    size_t nlow = 0;
+    for (size_t i = 0; i < f->grid.n_depth; i++) nlow += f->grid.depth_m[i] <= dmin;
+    if (nlow == 0) return fw_strip_compute(s, &f->grid, out, NULL, info, err);
+    size_t nd = f->grid.n_depth - nlow + 1;
+    double *d = malloc(nd * sizeof *d);
+    if (!d) return fw_error_set(err, FW_ENOMEM, NULL, "strip factory: out of memory");
+    d[0] = dmin;
+    for (size_t i = 0, k = 1; i < f->grid.n_depth; i++)
+        if (f->grid.depth_m[i] > dmin) d[k++] = f->grid.depth_m[i];
+    fw_strip_grid g = f->grid;
+    g.depth_m = d;
+    g.n_depth = nd;
+    fw_rao_table *t = NULL;
+    int rc = fw_strip_compute(s, &g, &t, NULL, info, err);
+    if (rc == FW_OK) {
+        fw_rao_table *r = fw_rao_table_new(t->n_speed, t->n_heading, t->n_omega, f->grid.n_depth, err);
+        if (!r) rc = err && err->code ? err->code : FW_ENOMEM;
+        else {
+            /* the small table's metadata and grids, the factory's depth grid */
+            double *keep[5] = {r->speed_m_s, r->heading_rad, r->omega_rad_s, r->depth_m, NULL};
+            fw_complex *kh = r->heave, *kp = r->pitch;
+            *r = *t;
+            r->speed_m_s = keep[0]; r->heading_rad = keep[1]; r->omega_rad_s = keep[2]; r->depth_m = keep[3];
+            r->heave = kh; r->pitch = kp;
+            r->n_depth = f->grid.n_depth;
+            memcpy(r->speed_m_s, t->speed_m_s, t->n_speed * sizeof *r->speed_m_s);
+            memcpy(r->heading_rad, t->heading_rad, t->n_heading * sizeof *r->heading_rad);
+            memcpy(r->omega_rad_s, t->omega_rad_s, t->n_omega * sizeof *r->omega_rad_s);
+            memcpy(r->depth_m, f->grid.depth_m, f->grid.n_depth * sizeof *r->depth_m);
+            for (size_t id = 0; id < f->grid.n_depth; id++) {
+                size_t src = f->grid.depth_m[id] <= dmin ? 0 : id - nlow + 1;
+                for (size_t is = 0; is < t->n_speed; is++)
+                    for (size_t ih = 0; ih < t->n_heading; ih++) {
+                        size_t a = fw_rao_table_index(t, src, is, ih, 0), b = fw_rao_table_index(r, id, is, ih, 0);
+                        memcpy(&r->heave[b], &t->heave[a], t->n_omega * sizeof *r->heave);
+                        memcpy(&r->pitch[b], &t->pitch[a], t->n_omega * sizeof *r->pitch);
+                    }
+            }
+            *out = r;
+        }
+    }
+    fw_rao_table_free(t);
+    free(d);
+    return rc;
+}
+
 /* The cached entry of draft T, computed on a miss. */
 static cache_entry *factory_entry(fw_strip_factory *f, double T, fw_error *err)
 {
@@ -524,7 +580,7 @@ static cache_entry *factory_entry(fw_strip_factory *f, double T, fw_error *err)
     s.draft_m = T;
     cache_entry *e = &f->cache[f->n_cache];
     memset(e, 0, sizeof *e);
-    if (fw_strip_compute(&s, &f->grid, &e->table, NULL, &e->info, err) != FW_OK) return NULL;
+    if (factory_compute(f, &s, &e->table, &e->info, err) != FW_OK) return NULL;
     e->src = fw_rao_source_from_table(e->table, err);
     if (!e->src) {
         fw_rao_table_free(e->table);

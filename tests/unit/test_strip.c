@@ -438,6 +438,46 @@ START_TEST(factory_caches_per_draft)
 }
 END_TEST
 
+/* A depth node at or below 1.005 x draft (a deeper draft of a search) takes the values of the depth
+ * 1.005 x draft; reference: fw_strip_compute run directly at 1.005 T (independent of the factory). */
+START_TEST(factory_shallow_node_clamped)
+{
+    fw_hull *h = box_hull();
+    double sp[1] = {2.0}, hd[1] = {PI}, om[3] = {0.3, 0.6, 0.9}, dp[2] = {4.2, 6.0};
+    fw_strip_grid g = {sp, 1, hd, 1, om, 3, dp, 2};
+    fw_strip_ship s;
+    fw_strip_ship_init(&s, h, 4.5);
+    fw_error e = {0};
+    fw_strip_factory *f = fw_strip_factory_new(&s, &g, 0, &e);
+    ck_assert_ptr_nonnull(f);
+    fw_ship ship;
+    fw_ship_init(&ship);
+    ship.lpp_m = 100.0;
+    ship.beam_m = 16.0;
+    ship.draft_m = 4.5; /* deeper than the 4.2 m node */
+    ship.block_coefficient = 1.0;
+    fw_rao_source *a = fw_rao_factory_strip(&ship, f, &e);
+    ck_assert_msg(a != NULL, "%s", e.message);
+    double d1[1] = {1.005 * 4.5};
+    fw_strip_grid g1 = {sp, 1, hd, 1, om, 3, d1, 1};
+    fw_strip_ship s1 = s;
+    fw_rao_table *t = NULL;
+    ck_assert_int_eq(fw_strip_compute(&s1, &g1, &t, NULL, NULL, &e), FW_OK);
+    fw_rao_query q = {2.0, PI, 4.2};
+    fw_complex ha[3], pa[3];
+    ck_assert_int_eq(a->eval(a->ctx, &q, om, 3, ha, pa, NULL, &e), FW_OK);
+    for (size_t i = 0; i < 3; i++) {
+        size_t k = fw_rao_table_index(t, 0, 0, 0, i);
+        ck_assert(hypot(ha[i].re - t->heave[k].re, ha[i].im - t->heave[k].im) <= 1e-12 * hypot(t->heave[k].re, t->heave[k].im));
+        ck_assert(hypot(pa[i].re - t->pitch[k].re, pa[i].im - t->pitch[k].im) <= 1e-12 * hypot(t->pitch[k].re, t->pitch[k].im));
+    }
+    fw_rao_table_free(t);
+    fw_rao_source_free(a);
+    fw_strip_factory_free(f);
+    fw_hull_free(h);
+}
+END_TEST
+
 START_TEST(quasi_static_matches_static_assembly)
 {
     /* the quasi-static response is the assembly without inertia, radiation
@@ -547,6 +587,7 @@ Suite *strip_suite(void)
     tcase_add_test(t2, compute_errors);
     tcase_add_test(t2, box_long_waves_full_solver);
     tcase_add_test(t2, factory_caches_per_draft);
+    tcase_add_test(t2, factory_shallow_node_clamped);
     tcase_add_test(t2, s175_against_veres);
     suite_add_tcase(s, t2);
     return s;
