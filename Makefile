@@ -177,6 +177,7 @@ bench: deps
 bench-run: $(BENCH_BIN) $(BIN)
 	@for b in $(BENCH_BIN); do echo "== $$b"; ./$$b || exit 1; done
 	@echo "== tools/bench_optimize.sh"; sh tools/bench_optimize.sh $(BIN)
+	@echo "== tools/bench_optimize.sh, strip theory (fixtures/campha/case_strip.json: the table computed once, then cached)"; sh tools/bench_optimize.sh $(BIN) fixtures/campha/case_strip.json
 
 ## demo: build and run the main job on the embedded default case, and write the Cam Pha report (needs wasm)
 demo: deps

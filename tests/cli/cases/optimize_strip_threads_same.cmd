@@ -1,0 +1,1 @@
+$FAIRWAY optimize $FIX/campha/case_strip_small.json --threads 1 --quiet -o $OUT/a.json && $FAIRWAY optimize $FIX/campha/case_strip_small.json --threads 2 --quiet -o $OUT/b.json && cmp $OUT/a.json $OUT/b.json && cat $OUT/a.json
