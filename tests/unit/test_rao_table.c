@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fixture.h"
 #include "fairway/rao.h"
 #include "fairway/rao_table.h"
 
@@ -20,28 +21,7 @@ Suite *rao_table_suite(void);
 /* ------------------------------------------------------------------ */
 /* helpers                                                             */
 
-static char *read_fixture(const char *rel, size_t *len)
-{
-    const char *dir = getenv("FW_FIXTURES");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir && dir[0] ? dir : "fixtures", rel);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        printf("rao_table: fixture %s not found, test skipped\n", path);
-        return NULL;
-    }
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(buf);
-    size_t got = fread(buf, 1, (size_t)n, f);
-    fclose(f);
-    ck_assert_uint_eq(got, (size_t)n);
-    buf[n] = '\0';
-    *len = (size_t)n;
-    return buf;
-}
+static char *read_fixture(const char *rel, size_t *len) { return fw_test_read_fixture(rel, len, 0); }
 
 typedef int (*parse_fn)(const char *, size_t, fw_rao_table **, fw_error *);
 

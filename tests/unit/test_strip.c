@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "fixture.h"
 #include "fairway.h"
 #include "fairway/hull.h"
 #include "fairway/strip.h"
@@ -501,25 +502,7 @@ START_TEST(quasi_static_matches_static_assembly)
 }
 END_TEST
 
-static char *read_fixture(const char *rel, size_t *len)
-{
-    const char *dir = getenv("FW_FIXTURES");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir && dir[0] ? dir : "fixtures", rel);
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(buf);
-    size_t got = fread(buf, 1, (size_t)n, f);
-    fclose(f);
-    ck_assert_uint_eq(got, (size_t)n);
-    buf[n] = '\0';
-    *len = (size_t)n;
-    return buf;
-}
+static char *read_fixture(const char *rel, size_t *len) { return fw_test_read_fixture(rel, len, 0); }
 
 START_TEST(s175_against_veres)
 {
