@@ -21,6 +21,9 @@ void cli_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* Read a whole file; NULL and an error message on failure. */
 char *cli_read_file(const char *path, size_t *len);
 
+/* The extension of the file name in path, with its dot (".png"), or "" (a dot in a folder name does not count). */
+const char *cli_path_ext(const char *path);
+
 /* Parse a JSON case file. On error prints "fairway: PATH: ..." and returns NULL. */
 cJSON *cli_load_json(const char *path);
 

@@ -377,11 +377,6 @@ static int chart_response(const char *in, double kc_max, chart **out)
     return 0;
 }
 
-static const char *ext_of(const char *path)
-{
-    const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
-    return dot && (!slash || dot > slash) ? dot : "";
-}
 
 int cmd_chart(int argc, char **argv)
 {
@@ -454,7 +449,7 @@ int cmd_chart(int argc, char **argv)
     if (!isnan(so.speed_kn) && !isnan(so.ships_per_year)) { cli_error("--ships: give --speed or --ships, not both"); return EXIT_USAGE; }
     if (!in) { cli_error("chart: missing CASE.json (see fairway chart --help)"); return EXIT_USAGE; }
     if (!out) { cli_error("-o: missing, give the output FILE.png or FILE.svg"); return EXIT_USAGE; }
-    const char *ext = ext_of(out);
+    const char *ext = cli_path_ext(out);
     int svg = !strcasecmp(ext, ".svg"), png = !strcasecmp(ext, ".png");
     if (!svg && !png) { cli_error("-o: unknown extension '%s' of '%s' (use .png or .svg)", ext, out); return EXIT_USAGE; }
 

@@ -170,8 +170,7 @@ static cJSON *json_table(const transit_case *c, const fw_rao_table *t, const int
 
 static int write_chart(const char *path, const transit_case *c, const fw_rao_table *t)
 {
-    const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
-    const char *ext = dot && (!slash || dot > slash) ? dot : "";
+    const char *ext = cli_path_ext(path);
     int svg = !strcasecmp(ext, ".svg"), png = !strcasecmp(ext, ".png");
     char title[160];
     if (isinf(t->depth_m[0])) snprintf(title, sizeof title, "Transfer functions (%s), deep water", c->rao_name);
@@ -239,8 +238,7 @@ int cmd_rao(int argc, char **argv)
     if (!strcmp(fmt, "json")) json = 1;
     else if (strcmp(fmt, "csv")) { cli_error("--format: expected csv or json, got '%s'", fmt); return EXIT_USAGE; }
     if (chart_path) {
-        const char *slash = strrchr(chart_path, '/'), *dot = strrchr(chart_path, '.');
-        const char *ext = dot && (!slash || dot > slash) ? dot : "";
+        const char *ext = cli_path_ext(chart_path);
         if (strcasecmp(ext, ".svg") && strcasecmp(ext, ".png")) {
             cli_error("--chart: unknown extension '%s' of '%s' (use .png or .svg)", ext, chart_path);
             return EXIT_USAGE;

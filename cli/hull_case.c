@@ -1,21 +1,12 @@
 /* The hull of a case: offsets CSV or main particulars (docs/strip_hull.md). */
 #include "hull_case.h"
+#include "env_json.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* Same rule as the RAO table files of cli/transit_case.c (whose helper is static there). */
-char *hull_case_path(const char *case_file, const char *rel)
-{
-    size_t n = strlen(case_file) + strlen(rel) + 2;
-    char *p = malloc(n);
-    if (!p) return NULL;
-    const char *slash = strrchr(case_file, '/');
-    if (rel[0] == '/' || !slash) snprintf(p, n, "%s", rel);
-    else snprintf(p, n, "%.*s/%s", (int)(slash - case_file), case_file, rel);
-    return p;
-}
 
 static int positive(const char *file, const cJSON *o, const char *where, const char *key, double *v, int *got)
 {
@@ -120,7 +111,7 @@ static int from_offsets(const char *file, const char *where, const cJSON *o, con
         }
         lpp = ship->lpp_m;
     }
-    char *path = hull_case_path(file, rel);
+    char *path = env_path_join(file, rel);
     if (!path) {
         cli_error("out of memory");
         return EXIT_COMPUTE;

@@ -21,7 +21,5 @@
 int hull_case_load(const char *case_file, const char *where, const cJSON *hull_obj, const fw_ship *ship,
                    fw_hull **out);
 
-/* "DIR/rel" for a file named relative to the case file (an absolute rel is kept); malloc'ed. */
-char *hull_case_path(const char *case_file, const char *rel);
 
 #endif

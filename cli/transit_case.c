@@ -1,5 +1,6 @@
 /* Parsing of a transit case (docs/formats.md, "Transit case"). */
 #include "transit_case.h"
+#include "env_json.h"
 
 #include "hull_case.h"
 
@@ -138,17 +139,6 @@ static double wrap_heading(double deg)
     return h;
 }
 
-static char *dir_join(const char *casefile, const char *rel)
-{
-    size_t n = strlen(casefile) + strlen(rel) + 2;
-    char *p = malloc(n);
-    if (!p) return NULL;
-    if (rel[0] == '/') { snprintf(p, n, "%s", rel); return p; }
-    const char *slash = strrchr(casefile, '/');
-    if (!slash) snprintf(p, n, "%s", rel);
-    else snprintf(p, n, "%.*s/%s", (int)(slash - casefile), casefile, rel);
-    return p;
-}
 
 static int load_table(const char *file, const char *where, const char *path, const char *kind, fw_rao_table **out)
 {
@@ -209,7 +199,7 @@ int transit_case_parse_rao(const char *file, const cJSON *root, transit_case *c)
         rc = 0;
         for (const cJSON *f = files->child; f && !rc; f = f->next, i++) {
             if (!cJSON_IsString(f)) { cli_error("%s: rao.files[%zu]: expected a file name", file, i); rc = EXIT_USAGE; break; }
-            char *p = dir_join(file, f->valuestring);
+            char *p = env_path_join(file, f->valuestring);
             if (!p) { rc = EXIT_COMPUTE; break; }
             char where[32];
             snprintf(where, sizeof where, "rao.files[%zu]", i);
@@ -228,7 +218,7 @@ int transit_case_parse_rao(const char *file, const cJSON *root, transit_case *c)
         free(t);
         if (rc) return rc;
     } else {
-        char *p = dir_join(file, one);
+        char *p = env_path_join(file, one);
         if (!p) { cli_error("out of memory"); return EXIT_COMPUTE; }
         snprintf(c->rao_file, sizeof c->rao_file, "%s", one);
         rc = load_table(file, "rao.file", p, strcmp(src, "table") == 0 ? "csv" : src, &c->table);

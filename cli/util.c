@@ -373,3 +373,9 @@ int cli_parse_size(const char *opt, const char *s, size_t *out)
     *out = (size_t)v;
     return 0;
 }
+
+const char *cli_path_ext(const char *path)
+{
+    const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
+    return dot && (!slash || dot > slash) ? dot : "";
+}
