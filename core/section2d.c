@@ -681,6 +681,16 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
         cz[m] = zi;
         m++;
     }
+    /* A run of points on the centre plane at the start is a fin of zero thickness (a skeg below a
+     * transom, say): it moves no water in heave, and its panels would lie on their own mirror
+     * images (a singular system). Start the contour at the last of them. */
+    size_t skip = 0;
+    while (skip + 2 < m && cy[skip + 1] <= tol) skip++;
+    if (skip) {
+        memmove(cy, cy + skip, (m - skip) * sizeof *cy);
+        memmove(cz, cz + skip, (m - skip) * sizeof *cz);
+        m -= skip;
+    }
     double draft = 0.0, ahalf = 0.0, ltot = 0.0;
     for (size_t i = 0; i < m; i++) draft = fmax(draft, -cz[i]);
     for (size_t i = 0; i + 1 < m; i++) {

@@ -554,6 +554,35 @@ START_TEST(exponential_integral)
 END_TEST
 
 /* 8. Bad input names the field; the section approaches deep water with depth. */
+/* A zero-thickness fin on the centre plane below a section (the S175's transom station has one)
+ * moves no water in heave: the section with the fin must give the coefficients of the section
+ * without it (reference: the same solver on the contour without the fin), and they must vary
+ * smoothly with frequency (before the fix its panels lay on their mirror images and a33 jumped
+ * between -1.7e5 and 3e4 kg/m from one frequency to the next). */
+START_TEST(centre_plane_fin_ignored)
+{
+    const double yf[] = {0.0, 0.0, 0.0, 0.0, 0.412, 0.43, 0.85}, zf[] = {-0.78, -0.64, -0.5, -0.48, -0.25, -0.24, 0.0};
+    const double y0[] = {0.0, 0.412, 0.43, 0.85}, z0[] = {-0.48, -0.25, -0.24, 0.0};
+    fw_error e = {0};
+    fw_section2d *a = fw_section2d_new(yf, zf, 7, NULL, &e), *b = fw_section2d_new(y0, z0, 4, NULL, &e);
+    ck_assert_ptr_nonnull(a);
+    ck_assert_ptr_nonnull(b);
+    double prev = NAN;
+    for (double w = 0.30; w < 0.76; w += 0.01) {
+        fw_section2d_hydro ha, hb;
+        ck_assert_int_eq(fw_section2d_solve(a, w, INFINITY, 1025.0, 9.81, NULL, &ha, &e), FW_OK);
+        ck_assert_int_eq(fw_section2d_solve(b, w, INFINITY, 1025.0, 9.81, NULL, &hb, &e), FW_OK);
+        ck_assert_double_eq_tol(ha.a33, hb.a33, 1e-9 * fabs(hb.a33));
+        ck_assert_double_eq_tol(ha.b33, hb.b33, 1e-9 * fabs(hb.b33));
+        ck_assert(ha.a33 > 0.0 && ha.b33 > 0.0);
+        if (!isnan(prev)) ck_assert_msg(fabs(ha.a33 - prev) < 0.02 * prev, "a33 jumps at %g: %g -> %g", w, prev, ha.a33);
+        prev = ha.a33;
+    }
+    fw_section2d_free(a);
+    fw_section2d_free(b);
+}
+END_TEST
+
 START_TEST(bad_input_and_deep_limit)
 {
     fw_error e = {0};
@@ -646,6 +675,7 @@ Suite *section2d_suite(void)
     tcase_add_test(tc, green_function_forms);
     tcase_add_test(tc, exponential_integral);
     tcase_add_test(tc, bad_input_and_deep_limit);
+    tcase_add_test(tc, centre_plane_fin_ignored);
     suite_add_tcase(s, tc);
     return s;
 }
