@@ -137,7 +137,7 @@ check-wasm: wasm $(BIN)
 	@echo "== wasm/native parity tests =="
 	FAIRWAY=$(abspath $(BIN)) node --test tests/wasm/
 
-## check-browser: the report of fixtures/report/campha_project.json in headless Chromium (playwright-core)
+## check-browser: the report of fixtures/report/campha_project_small.json in headless Chromium (playwright-core)
 check-browser: wasm $(BIN)
 	@echo "== browser test of the report (headless Chromium) =="
 	sh tools/browser_deps.sh

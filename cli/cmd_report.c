@@ -5,14 +5,17 @@
 #include "report_cmds.h"
 #include "simulate_cmds.h"
 #include "web_assets.h"
+#include "transit_case.h"
 
 #include <dirent.h>
 #include <errno.h>
+#include <pthread.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 static const char report_help[] =
@@ -28,7 +31,9 @@ static const char report_help[] =
     "files: {\"title\", \"note\", \"transit\" (required: a case of fairway ukc),\n"
     "\"policy\" (a case of fairway policy; default the transit case), \"guideline\"\n"
     "(a case of fairway guideline), \"simulation\" (a case of fairway optimize),\n"
-    "\"simulation_options\": {\"replications\", \"threads\"}}. See docs/formats.md\n"
+    "\"simulation_options\": {\"replications\", \"threads\"}, \"whatif_grid\": {\"speeds_kn\",\n"
+    "\"headings_deg\", \"depth_draft_ratios\"} (the what-if table of a strip transit case;\n"
+    "default 5-15 kn, 90-180 deg, h/T 1.01-2)}. See docs/formats.md\n"
     "(Report project) and docs/report.md.\n"
     "\n"
     "The page has the project (ship, channel, climate, tide, criteria), the\n"
@@ -203,7 +208,34 @@ typedef struct project {
     int embedded[SRC_N]; /* the object was written by us into the work dir */
     size_t replications; /* 0 = the case's */
     size_t threads;
+    /* the what-if table's grid of a strip transit case (whatif_grid; n = 0: the defaults wi_*) */
+    double wg_speed_kn[16], wg_heading_deg[16], wg_ratio[16];
+    size_t wg_n_speed, wg_n_heading, wg_n_ratio;
 } project;
+
+/* An array of 1..16 increasing numbers within lo..hi: whatif_grid.KEY. */
+static int get_list(const char *file, const cJSON *o, const char *key, double lo, double hi, double *v, size_t *n)
+{
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(o, key);
+    *n = 0;
+    if (!a) return 0;
+    if (!cJSON_IsArray(a) || cJSON_GetArraySize(a) < 1 || cJSON_GetArraySize(a) > 16) {
+        cli_error("%s: whatif_grid.%s: expected an array of 1..16 numbers", file, key);
+        return EXIT_USAGE;
+    }
+    for (const cJSON *e = a->child; e; e = e->next) {
+        if (!cJSON_IsNumber(e) || !(e->valuedouble >= lo && e->valuedouble <= hi)) {
+            cli_error("%s: whatif_grid.%s[%zu]: expected a number in %g..%g", file, key, *n, lo, hi);
+            return EXIT_USAGE;
+        }
+        if (*n && !(e->valuedouble > v[*n - 1])) {
+            cli_error("%s: whatif_grid.%s[%zu]: the values must be increasing", file, key, *n);
+            return EXIT_USAGE;
+        }
+        v[(*n)++] = e->valuedouble;
+    }
+    return 0;
+}
 
 static void project_free(project *p)
 {
@@ -259,7 +291,7 @@ static int project_load(const char *file, project *p)
     if (!p->root) return EXIT_USAGE;
     if (!cJSON_IsObject(p->root)) { cli_error("%s: expected a JSON object", file); return EXIT_USAGE; }
     static const char *const keys[] = {"title", "note", "transit", "policy", "guideline", "simulation",
-                                       "simulation_options", NULL};
+                                       "simulation_options", "whatif_grid", NULL};
     int rc = cli_check_keys(file, p->root, "", keys);
     if (!rc) rc = cli_get_string(file, p->root, "", "title", 0, &p->title);
     if (!rc) rc = cli_get_string(file, p->root, "", "note", 0, &p->note);
@@ -270,6 +302,15 @@ static int project_load(const char *file, project *p)
         rc = cli_check_keys(file, so, "simulation_options", skeys);
         if (!rc) rc = cli_get_count(file, so, "simulation_options", "replications", 0, 1, 100000, &p->replications, NULL);
         if (!rc) rc = cli_get_count(file, so, "simulation_options", "threads", 0, 1, 64, &p->threads, NULL);
+    }
+    const cJSON *wg = NULL;
+    if (!rc) rc = cli_get_object(file, p->root, "", "whatif_grid", 0, &wg);
+    if (!rc && wg) {
+        static const char *const wkeys[] = {"speeds_kn", "headings_deg", "depth_draft_ratios", NULL};
+        rc = cli_check_keys(file, wg, "whatif_grid", wkeys);
+        if (!rc) rc = get_list(file, wg, "speeds_kn", 0.0, 30.0, p->wg_speed_kn, &p->wg_n_speed);
+        if (!rc) rc = get_list(file, wg, "headings_deg", 0.0, 180.0, p->wg_heading_deg, &p->wg_n_heading);
+        if (!rc) rc = get_list(file, wg, "depth_draft_ratios", 1.0001, 100.0, p->wg_ratio, &p->wg_n_ratio);
     }
     for (int k = 0; k < SRC_N && !rc; k++) rc = project_source(p, k, NULL);
     if (!rc && !p->title) p->title = "fairway report";
@@ -353,6 +394,212 @@ static void progress(int quiet, const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+}
+
+/* ------------------------------------------------------------ the what-if table (docs/report.md) */
+
+/* The grid of the what-if table of a strip case: speeds [kn], headings [deg] and depth/draft ratios of the
+ * design draft. The case's own speed and heading are added as nodes. */
+static const double wi_speeds_kn[] = {5.0, 7.5, 10.0, 12.5, 15.0};
+static const double wi_headings_deg[] = {90.0, 120.0, 150.0, 180.0};
+static const double wi_ratios[] = {1.01, 1.05, 1.1, 1.2, 1.35, 1.55, 2.0};
+
+typedef struct wi_job {
+    const fw_strip_ship *ship;
+    fw_strip_grid g; /* one speed, one depth */
+    fw_rao_table *t;
+    fw_strip_info info;
+    fw_error err;
+    int rc;
+} wi_job;
+
+typedef struct wi_pool {
+    wi_job *jobs;
+    size_t n, next;
+    pthread_mutex_t mu;
+} wi_pool;
+
+static void *wi_worker(void *arg)
+{
+    wi_pool *p = arg;
+    for (;;) {
+        pthread_mutex_lock(&p->mu);
+        size_t i = p->next++;
+        pthread_mutex_unlock(&p->mu);
+        if (i >= p->n) return NULL;
+        wi_job *j = &p->jobs[i];
+        memset(&j->err, 0, sizeof j->err);
+        j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
+    }
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static size_t sort_uniq(double *v, size_t n)
+{
+    qsort(v, n, sizeof *v, cmp_double);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (!m || v[i] != v[m - 1]) v[m++] = v[i];
+    return m;
+}
+
+/* Strip theory on the what-if grid, the (speed, depth) pairs shared out over threads; one merged table. */
+static int wi_strip_table(const transit_case *c, const project *pj, size_t threads, fw_rao_table **out, size_t *n_regularised)
+{
+    double sp[20], hd[20], dp[20];
+    size_t ns = 0, nh = 0, nd = 0;
+    const double *ls = pj->wg_n_speed ? pj->wg_speed_kn : wi_speeds_kn, *lh = pj->wg_n_heading ? pj->wg_heading_deg : wi_headings_deg;
+    const double *lr = pj->wg_n_ratio ? pj->wg_ratio : wi_ratios;
+    size_t n1 = pj->wg_n_speed ? pj->wg_n_speed : sizeof wi_speeds_kn / sizeof wi_speeds_kn[0];
+    size_t n2 = pj->wg_n_heading ? pj->wg_n_heading : sizeof wi_headings_deg / sizeof wi_headings_deg[0];
+    size_t n3 = pj->wg_n_ratio ? pj->wg_n_ratio : sizeof wi_ratios / sizeof wi_ratios[0];
+    for (size_t i = 0; i < n1; i++) sp[ns++] = ls[i] * FW_KNOT_M_S;
+    if (c->tc.speed_m_s > 0.0) sp[ns++] = c->tc.speed_m_s;
+    for (size_t i = 0; i < n2; i++) hd[nh++] = lh[i] * 3.14159265358979323846 / 180.0;
+    hd[nh++] = c->tc.heading_rad;
+    for (size_t i = 0; i < n3; i++) dp[nd++] = lr[i] * c->tc.ship.draft_m;
+    ns = sort_uniq(sp, ns);
+    nh = sort_uniq(hd, nh);
+    nd = sort_uniq(dp, nd);
+    size_t nj = ns * nd, nw = c->strip_n_omega;
+    wi_job *jobs = calloc(nj, sizeof *jobs);
+    if (!jobs) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    for (size_t id = 0; id < nd; id++)
+        for (size_t is = 0; is < ns; is++) {
+            wi_job *j = &jobs[id * ns + is];
+            j->ship = &c->strip_ship;
+            fw_strip_grid g = {&sp[is], 1, hd, nh, c->strip_omega, nw, &dp[id], 1};
+            j->g = g;
+        }
+    wi_pool pool = {jobs, nj, 0, PTHREAD_MUTEX_INITIALIZER};
+    pthread_t th[64];
+    size_t nth = 0;
+    for (size_t i = 1; i < threads && i < 64 && i < nj; i++)
+        if (pthread_create(&th[nth], NULL, wi_worker, &pool) == 0) nth++;
+    wi_worker(&pool);
+    for (size_t i = 0; i < nth; i++) pthread_join(th[i], NULL);
+    int rc = 0;
+    fw_rao_table *t = NULL;
+    for (size_t i = 0; i < nj && !rc; i++)
+        if (jobs[i].rc != FW_OK) rc = cli_core_error(c->file, "rao", &jobs[i].err);
+    fw_error err = {0};
+    if (!rc && !(t = fw_rao_table_new(ns, nh, nw, nd, &err))) rc = cli_core_error(c->file, "rao", &err);
+    if (!rc) {
+        memcpy(t->speed_m_s, sp, ns * sizeof *sp);
+        memcpy(t->heading_rad, jobs[0].t->heading_rad, nh * sizeof *hd);
+        memcpy(t->omega_rad_s, jobs[0].t->omega_rad_s, nw * sizeof *t->omega_rad_s);
+        memcpy(t->depth_m, dp, nd * sizeof *dp);
+        t->x_ref_m = jobs[0].t->x_ref_m;
+        t->lpp_m = jobs[0].t->lpp_m;
+        t->beam_m = jobs[0].t->beam_m;
+        t->draft_m = jobs[0].t->draft_m;
+        t->gravity_m_s2 = jobs[0].t->gravity_m_s2;
+        snprintf(t->source, sizeof t->source, "strip");
+        *n_regularised = 0;
+        for (size_t id = 0; id < nd; id++)
+            for (size_t is = 0; is < ns; is++) {
+                const fw_rao_table *q = jobs[id * ns + is].t;
+                *n_regularised += jobs[id * ns + is].info.n_regularised;
+                size_t src = fw_rao_table_index(q, 0, 0, 0, 0), dst = fw_rao_table_index(t, id, is, 0, 0);
+                memcpy(&t->heave[dst], &q->heave[src], nh * nw * sizeof *t->heave);
+                memcpy(&t->pitch[dst], &q->pitch[src], nh * nw * sizeof *t->pitch);
+            }
+        *out = t;
+    }
+    for (size_t i = 0; i < nj; i++) fw_rao_table_free(jobs[i].t);
+    free(jobs);
+    return rc;
+}
+
+static void wi_range(cJSON *o, const char *key, double lo, double hi)
+{
+    cJSON *r = cJSON_AddObjectToObject(o, key);
+    if (isfinite(lo)) cJSON_AddNumberToObject(r, "min", lo); else cJSON_AddNullToObject(r, "min");
+    if (isfinite(hi)) cJSON_AddNumberToObject(r, "max", hi); else cJSON_AddNullToObject(r, "max");
+}
+
+/* results.whatif_rao: the transfer-function table the what-if panel needs when the transit case's source is a
+ * table (as read) or strip (computed here on the what-if grid, the case's strip settings). Nothing for the
+ * closed form. */
+static int whatif_table(const char *file, const project *pj, size_t threads, int quiet, cJSON *results)
+{
+    transit_case c;
+    int rc = transit_case_load_ex(file, &c, TC_LOAD_NO_STRIP_TABLE);
+    if (rc) return rc;
+    if (c.rao_kind != TC_RAO_TABLE) { transit_case_free(&c); return 0; }
+    fw_rao_table *t = NULL;
+    size_t nreg = 0;
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (c.is_strip) {
+        progress(quiet, "what-if transfer functions (strip theory, %zu threads)", threads);
+        rc = wi_strip_table(&c, pj, threads, &t, &nreg);
+    } else {
+        fw_error err = {0};
+        t = fw_rao_table_copy(c.table, &err);
+        if (!t) rc = cli_core_error(file, "rao", &err);
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    if (rc) { transit_case_free(&c); return rc; }
+    cJSON *o = cJSON_AddObjectToObject(results, "whatif_rao");
+    cJSON_AddStringToObject(o, "source", c.rao_name);
+    cli_add_array(o, "speed_m_s", t->speed_m_s, t->n_speed);
+    cli_add_array(o, "heading_rad", t->heading_rad, t->n_heading);
+    cli_add_array(o, "omega_rad_s", t->omega_rad_s, t->n_omega);
+    cJSON *d = cJSON_AddArrayToObject(o, "depth_m");
+    for (size_t i = 0; i < t->n_depth; i++)
+        cJSON_AddItemToArray(d, isfinite(t->depth_m[i]) ? cJSON_CreateNumber(t->depth_m[i]) : cJSON_CreateNull());
+    size_t nv = (t->n_depth ? t->n_depth : 1) * t->n_speed * t->n_heading * t->n_omega;
+    double *v = malloc(nv * sizeof *v);
+    if (!v) { cli_error("out of memory"); fw_rao_table_free(t); transit_case_free(&c); return EXIT_COMPUTE; }
+    static const char *const keys[] = {"heave_re", "heave_im", "pitch_re", "pitch_im"};
+    for (int k = 0; k < 4; k++) {
+        const fw_complex *z = k < 2 ? t->heave : t->pitch;
+        for (size_t i = 0; i < nv; i++) v[i] = k & 1 ? z[i].im : z[i].re;
+        cli_add_array(o, keys[k], v, nv);
+    }
+    free(v);
+    cJSON_AddNumberToObject(o, "x_ref_m", t->x_ref_m);
+    cJSON_AddNumberToObject(o, "draft_m", c.tc.ship.draft_m);
+    cJSON_AddStringToObject(o, "index", "((depth * n_speed + speed) * n_heading + heading) * n_omega + omega");
+    cJSON *rg = cJSON_AddObjectToObject(o, "ranges");
+    wi_range(rg, "speed_kn", t->speed_m_s[0] / FW_KNOT_M_S, t->speed_m_s[t->n_speed - 1] / FW_KNOT_M_S);
+    wi_range(rg, "heading_deg", t->heading_rad[0] * 180.0 / 3.14159265358979323846,
+             t->heading_rad[t->n_heading - 1] * 180.0 / 3.14159265358979323846);
+    wi_range(rg, "omega_rad_s", t->omega_rad_s[0], t->omega_rad_s[t->n_omega - 1]);
+    if (t->n_depth) {
+        wi_range(rg, "depth_m", t->depth_m[0], t->depth_m[t->n_depth - 1]);
+        wi_range(rg, "depth_draft_ratio", t->depth_m[0] / c.tc.ship.draft_m, t->depth_m[t->n_depth - 1] / c.tc.ship.draft_m);
+    }
+    if (c.is_strip) {
+        cJSON *s = cJSON_AddObjectToObject(o, "strip");
+        cJSON_AddNumberToObject(s, "n_stations", (double)fw_hull_n_stations(c.hull));
+        if (c.strip_ship.n_panels) cJSON_AddNumberToObject(s, "n_panels", (double)c.strip_ship.n_panels);
+        else cJSON_AddStringToObject(s, "n_panels", "default");
+        cJSON_AddNumberToObject(s, "n_omega", (double)c.strip_n_omega);
+        cJSON_AddNumberToObject(s, "n_points", (double)nv);
+        cJSON_AddNumberToObject(s, "n_regularised", (double)nreg);
+        cJSON_AddNumberToObject(s, "threads", (double)threads);
+        cJSON_AddNumberToObject(s, "compute_s", (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+    }
+    fw_rao_table_free(t);
+    transit_case_free(&c);
+    return 0;
+}
+
+/* The case of a source uses a transfer-function table (rao.source other than closed-form). */
+static int case_has_table(const cJSON *results, int source)
+{
+    const char *key = source == SRC_TRANSIT ? "transit_case" : source == SRC_POLICY ? "policy_case" : NULL;
+    const cJSON *c = key ? cJSON_GetObjectItemCaseSensitive(results, key) : NULL;
+    const cJSON *r = cJSON_GetObjectItemCaseSensitive(c, "rao");
+    const cJSON *s = cJSON_GetObjectItemCaseSensitive(r, "source");
+    return cJSON_IsString(s) && strcmp(s->valuestring, "closed-form") != 0;
 }
 
 /* Substitute the placeholders {{NAME}} of the template. */
@@ -569,6 +816,7 @@ int cmd_report(int argc, char **argv)
         if ((rc = run(cmd_ukc, 4, a))) goto fail;
         if ((rc = attach_json(results, "transit_case", p.path[SRC_TRANSIT])) || (rc = attach_json(results, "ukc", f_ukc)))
             goto fail;
+        if (!nowhatif && (rc = whatif_table(p.path[SRC_TRANSIT], &p, threads, quiet, results))) goto fail;
     }
     progress(quiet, "entrance policy (fairway policy %s)", p.path[SRC_POLICY]);
     {
@@ -611,6 +859,16 @@ int cmd_report(int argc, char **argv)
                                                                : (p.path[SRC_SIMULATION] ? f_sim : NULL);
             const char *name = c->name ? c->name : c->kind;
             if (!src) continue;
+            if (!strcmp(c->kind, "beta-hs") && c->source < SRC_N && case_has_table(results, c->source)) {
+                /* fairway chart beta-hs sweeps the speeds 5..12.5 kn; a table (or strip) case holds its own speed only */
+                cJSON *e = cJSON_CreateObject();
+                cJSON_AddStringToObject(e, "kind", c->kind);
+                cJSON_AddStringToObject(e, "name", name);
+                cJSON_AddStringToObject(e, "section", c->section);
+                cJSON_AddStringToObject(e, "skipped", "the chart sweeps the speeds 5-12.5 kn, which the case's transfer-function table (strip: its own speed) does not cover");
+                cJSON_AddItemToArray(cl, e);
+                continue;
+            }
             char svg[1024], png[1024];
             snprintf(svg, sizeof svg, "%s/%s.svg", wcharts, name);
             snprintf(png, sizeof png, "%s/%s.png", wcharts, name);

@@ -6,8 +6,9 @@
 #     (fixtures/cases/campha_bulk65k.json): the grounding risk of one transit and
 #     the entrance policy over Hs x Tz, with charts;
 #  3. the lifetime simulation grid of Table 6.4 (fixtures/campha/case.json) and its optimum;
-#  4. the static HTML report of the Cam Pha project (fixtures/report/campha_project.json) with
-#     its WebAssembly what-if panel (needs build/wasm/fairway.js: `make demo` runs `make wasm`).
+#  4. the static HTML report of the Cam Pha project (fixtures/report/campha_project.json: strip-theory
+#     transfer functions for the transit, the policy and the simulation; about a minute on 2 threads) with
+#     its WebAssembly what-if panel on the strip table (needs build/wasm/fairway.js: `make demo` runs `make wasm`).
 set -eu
 BIN=$1
 CASE=fixtures/cases/default.json
@@ -46,7 +47,7 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
                for (k in best) { split(k, p, " "); printf "  %8s %10s %10s %14.1f %14.0f\n", p[1], p[2], bed[k], wait[k], best[k] } }' \
     "$OUTDIR/optimize.csv" | sort -k1,1n -k2,2n
 echo
-echo "== 5. the Cam Pha report: fairway report fixtures/report/campha_project.json -o $OUTDIR/report"
+echo "== 5. the Cam Pha report (strip theory, about a minute): fairway report fixtures/report/campha_project.json -o $OUTDIR/report"
 WASM=${FAIRWAY_WASM:-build/wasm/fairway.js}
 "$BIN" report fixtures/report/campha_project.json -o "$OUTDIR/report" --wasm "$WASM" --quiet 2>/dev/null
 echo "  $OUTDIR/report/index.html ($(wc -c < "$OUTDIR/report/index.html") bytes, self-contained), results.json, charts/"

@@ -131,7 +131,9 @@
          *        heading_deg (waves relative to the ship, 180 = head seas), hs_m, tz_s, alpha,
          *        duration_s (default length / speed), omega_rad_s: {min, max, n} (default as the CLI:
          *        0.05..3 rad/s, 300 points), arrays: true to return omega_rad_s, omega_e_rad_s,
-         *        rao_m_per_m, s_wave_m2_s_per_rad, sr (of the critical segment)}
+         *        rao_m_per_m, s_wave_m2_s_per_rad, sr (of the critical segment),
+         *        rao_table: a table of raoTable() instead of the closed form, rao_table_draft_m: the
+         *        draft the table is for (read at depth h T0 / T; 0 = at depth h)}
          * The scalar results are the critical segment's (least margin) as in `fairway ukc`;
          * p_touch_transit is the whole transit's; r.segments lists every segment. */
         function transit(opts) {
@@ -155,6 +157,8 @@
                 hs_m: opts.hs_m, tz_s: opts.tz_s, alpha: opts.alpha, omega_min: g.min, omega_max: g.max, omega_n: n,
                 trench_height_m: num(s0.trench_height_m, 0), duration_s: num(opts.duration_s, 0)
             };
+            if (opts.rao_table !== undefined && !(opts.rao_table && opts.rao_table.handle))
+                return badInput('rao_table', 'expected a table of fairway.raoTable() (not freed)');
             var ns = segs.length, arrays = !!opts.arrays, na = arrays ? n : 0;
             var p = allocate({in: IN.length, seg: ns * SEG_IN.length, out: OUT.length, so: ns * SEG_OUT.length,
                 w: na, we: na, hz: na, sw: na, sr: na});
@@ -166,7 +170,10 @@
                         var sv = (segs[q] || {})[SEG_IN[k]];
                         H[(p.seg >> 3) + q * SEG_IN.length + k] = SEG_IN[k] === 'trench_height_m' ? num(sv, 0) : num(sv, NaN);
                     }
-                var rc = M._fwb_transit_channel(p.in, IN.length, p.seg, ns, p.out, OUT.length, p.so,
+                var tab = opts.rao_table;
+                var rc = tab ? M._fwb_transit_channel_table(p.in, IN.length, p.seg, ns, tab.handle, num(opts.rao_table_draft_m, 0),
+                    p.out, OUT.length, p.so, p.w, p.we, p.hz, p.sw, p.sr, err)
+                    : M._fwb_transit_channel(p.in, IN.length, p.seg, ns, p.out, OUT.length, p.so,
                     p.w, p.we, p.hz, p.sw, p.sr, err);
                 if (rc !== 0) return failure(rc);
                 var o = copy(p.out, OUT.length), r = {ok: true};
@@ -194,6 +201,41 @@
                     r.s_wave_m2_s_per_rad = copy(p.sw, n);
                     r.sr = copy(p.sr, n);
                 }
+                return r;
+            } finally {
+                release(p);
+            }
+        }
+
+        /* A transfer-function table in the module's memory, for transit({rao_table: ...}).
+         * t: {speed_m_s[], heading_rad[], omega_rad_s[], depth_m[] (null or Infinity = deep water; [] = no
+         * depth axis), heave_re[], heave_im[], pitch_re[], pitch_im[] (index ((id * n_speed + is) * n_heading
+         * + ih) * n_omega + iw, frequency fastest), x_ref_m}: the layout of fairway/rao_table.h and of
+         * results.whatif_rao of `fairway report`. The arrays are copied. Result: {ok: true, handle, free()}
+         * (free it when done), or a failure naming the grid ("omega_rad_s", "depth_m", "heave", ...). */
+        function raoTable(t) {
+            t = t || {};
+            var names = ['speed_m_s', 'heading_rad', 'omega_rad_s'];
+            for (var i = 0; i < names.length; i++)
+                if (!t[names[i]] || !(t[names[i]].length >= 1)) return badInput(names[i], 'missing or empty array');
+            var nsp = t.speed_m_s.length, nh = t.heading_rad.length, nw = t.omega_rad_s.length;
+            var dep = t.depth_m || [], nd = dep.length, nv = Math.max(nd, 1) * nsp * nh * nw;
+            var vals = ['heave_re', 'heave_im', 'pitch_re', 'pitch_im'];
+            for (var j = 0; j < vals.length; j++)
+                if (!t[vals[j]] || t[vals[j]].length !== nv)
+                    return badInput(vals[j], 'expected ' + nv + ' values (depth x speed x heading x omega), got ' + (t[vals[j]] ? t[vals[j]].length : 0));
+            var p = allocate({sp: nsp, hd: nh, w: nw, d: Math.max(nd, 1), hr: nv, hi: nv, pr: nv, pi: nv});
+            try {
+                var H = M.HEAPF64; /* after the allocations */
+                function put(ptr, a, f) { for (var q = 0; q < a.length; q++) H[(ptr >> 3) + q] = f ? f(a[q]) : num(a[q], NaN); }
+                put(p.sp, t.speed_m_s); put(p.hd, t.heading_rad); put(p.w, t.omega_rad_s);
+                put(p.d, dep, function (v) { return v === null || v === 'deep' ? Infinity : num(v, NaN); });
+                put(p.hr, t.heave_re); put(p.hi, t.heave_im); put(p.pr, t.pitch_re); put(p.pi, t.pitch_im);
+                var h = M._fwb_rao_table_source(nsp, nh, nw, nd, p.sp, p.hd, p.w, p.d, p.hr, p.hi, p.pr, p.pi,
+                    num(t.x_ref_m, NaN), err);
+                if (!h) return failure(M._fwb_error_code(err) || 2);
+                var r = {ok: true, handle: h};
+                r.free = function () { if (r.handle) M._fwb_rao_source_free(r.handle); r.handle = 0; };
                 return r;
             } finally {
                 release(p);
@@ -230,6 +272,7 @@
             version: M.UTF8ToString(M._fwb_version()),
             spectrum: spectrum,
             transit: transit,
+            raoTable: raoTable,
             guideline: guideline,
             /* Free the error record; the object is unusable afterwards. */
             dispose: function () { if (err) M._fwb_error_free(err); err = 0; }

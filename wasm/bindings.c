@@ -21,6 +21,7 @@
 
 #include "fairway/guidelines.h"
 #include "fairway/rao_closed.h"
+#include "fairway/rao_table.h"
 #include "fairway/spectrum.h"
 #include "fairway/transit.h"
 
@@ -277,9 +278,105 @@ int fwb_segment_out_count(void)
 FWB_API int fwb_transit_channel(const double *in, int nin, const double *seg, int nseg, double *out, int nout,
                                 double *seg_out, double *omega, double *omega_e, double *hz, double *s_wave, double *sr,
                                 fw_error *err);
+static int transit_channel(const double *in, int nin, const double *seg, int nseg, const fw_rao_source *table_src,
+                           double table_draft_m, double *out, int nout, double *seg_out, double *omega, double *omega_e,
+                           double *hz, double *s_wave, double *sr, fw_error *err);
 int fwb_transit_channel(const double *in, int nin, const double *seg, int nseg, double *out, int nout,
                         double *seg_out, double *omega, double *omega_e, double *hz, double *s_wave, double *sr,
                         fw_error *err)
+{
+    return transit_channel(in, nin, seg, nseg, NULL, 0.0, out, nout, seg_out, omega, omega_e, hz, s_wave, sr, err);
+}
+
+/* ---- (2b) transfer-function tables ---------------------------------------- */
+
+/* A table source (fairway/rao_table.h) from plain arrays: grids speed [m/s] x heading [rad] x omega [rad/s]
+ * (x depth [m], INFINITY = deep water; n_depth 0 = no depth axis), complex heave [m/m] and pitch [rad/m,
+ * bow down] as real and imaginary parts, index ((id * n_speed + is) * n_heading + ih) * n_omega + iw, and
+ * x_ref_m (from midships, + forward). The arrays are copied (the caller may free them at once); the
+ * table is validated (errors name the grid: "speed_kn", "heading_deg", "omega_rad_s", "depth_m", "heave",
+ * "pitch", "x_ref_m"). Returns the source handle (free with fwb_rao_source_free), or NULL with err set. */
+FWB_API fw_rao_source *fwb_rao_table_source(int n_speed, int n_heading, int n_omega, int n_depth, const double *speed,
+                                             const double *heading, const double *omega, const double *depth,
+                                             const double *heave_re, const double *heave_im, const double *pitch_re,
+                                             const double *pitch_im, double x_ref_m, fw_error *err);
+fw_rao_source *fwb_rao_table_source(int n_speed, int n_heading, int n_omega, int n_depth, const double *speed,
+                                    const double *heading, const double *omega, const double *depth,
+                                    const double *heave_re, const double *heave_im, const double *pitch_re,
+                                    const double *pitch_im, double x_ref_m, fw_error *err)
+{
+    fw_error_clear(err);
+    if (n_speed < 1 || n_heading < 1 || n_omega < 2 || n_depth < 0 || n_speed > FWB_GRID_MAX || n_heading > FWB_GRID_MAX ||
+        n_omega > FWB_GRID_MAX || n_depth > FWB_GRID_MAX) {
+        fw_error_set(err, FW_EINVAL, "rao_table", "grid sizes must be n_speed >= 1, n_heading >= 1, n_omega >= 2, n_depth >= 0, got %d, %d, %d, %d",
+                     n_speed, n_heading, n_omega, n_depth);
+        return NULL;
+    }
+    if (!speed || !heading || !omega || (n_depth > 0 && !depth) || !heave_re || !heave_im || !pitch_re || !pitch_im) {
+        fw_error_set(err, FW_EINVAL, "rao_table", "missing array");
+        return NULL;
+    }
+    fw_rao_table *t = fw_rao_table_new((size_t)n_speed, (size_t)n_heading, (size_t)n_omega, (size_t)n_depth, err);
+    if (!t) return NULL;
+    memcpy(t->speed_m_s, speed, (size_t)n_speed * sizeof *speed);
+    memcpy(t->heading_rad, heading, (size_t)n_heading * sizeof *heading);
+    memcpy(t->omega_rad_s, omega, (size_t)n_omega * sizeof *omega);
+    if (n_depth > 0) memcpy(t->depth_m, depth, (size_t)n_depth * sizeof *depth);
+    size_t nv = (size_t)(n_depth > 0 ? n_depth : 1) * (size_t)n_speed * (size_t)n_heading * (size_t)n_omega;
+    for (size_t i = 0; i < nv; i++) {
+        t->heave[i].re = heave_re[i];
+        t->heave[i].im = heave_im[i];
+        t->pitch[i].re = pitch_re[i];
+        t->pitch[i].im = pitch_im[i];
+    }
+    t->x_ref_m = x_ref_m;
+    fw_rao_source *src = fw_rao_source_from_table(t, err); /* validates and copies */
+    fw_rao_table_free(t);
+    return src;
+}
+
+FWB_API void fwb_rao_source_free(fw_rao_source *src);
+void fwb_rao_source_free(fw_rao_source *src)
+{
+    fw_rao_source_free(src);
+}
+
+/* The table's transfer functions belong to its (design) draft T0; a transit at draft T reads them at the
+ * same depth/draft ratio: depth h * T0 / T (docs/report.md). A wrapper source scaling the query's depth. */
+typedef struct scaled_src {
+    const fw_rao_source *inner;
+    double scale;
+} scaled_src;
+
+static int scaled_eval(const void *ctx, const fw_rao_query *q, const double *omega, size_t n, fw_complex *heave,
+                       fw_complex *pitch, size_t *n_outside, fw_error *err)
+{
+    const scaled_src *s = ctx;
+    fw_rao_query r = *q;
+    r.depth_m = q->depth_m * s->scale;
+    return s->inner->eval(s->inner->ctx, &r, omega, n, heave, pitch, n_outside, err);
+}
+
+/* As fwb_transit_channel, with the transfer functions of a table source (fwb_rao_table_source) instead of
+ * the closed form. table_draft_m: the draft T0 the table was computed for; the table is read at depth
+ * h T0 / T (the same h/T); 0 or the ship's draft: at depth h (exactly what a case with that table does). */
+FWB_API int fwb_transit_channel_table(const double *in, int nin, const double *seg, int nseg, const fw_rao_source *src,
+                                      double table_draft_m, double *out, int nout, double *seg_out, double *omega,
+                                      double *omega_e, double *hz, double *s_wave, double *sr, fw_error *err);
+int fwb_transit_channel_table(const double *in, int nin, const double *seg, int nseg, const fw_rao_source *src,
+                              double table_draft_m, double *out, int nout, double *seg_out, double *omega,
+                              double *omega_e, double *hz, double *s_wave, double *sr, fw_error *err)
+{
+    fw_error_clear(err);
+    if (!src) return fw_error_set(err, FW_EINVAL, "rao_table", "no transfer-function table (fwb_rao_table_source)");
+    if (!(table_draft_m >= 0.0) || !isfinite(table_draft_m))
+        return fw_error_set(err, FW_EINVAL, "rao_table.draft_m", "must be finite and >= 0 m, got %g", table_draft_m);
+    return transit_channel(in, nin, seg, nseg, src, table_draft_m, out, nout, seg_out, omega, omega_e, hz, s_wave, sr, err);
+}
+
+static int transit_channel(const double *in, int nin, const double *seg, int nseg, const fw_rao_source *table_src,
+                           double table_draft_m, double *out, int nout, double *seg_out, double *omega, double *omega_e,
+                           double *hz, double *s_wave, double *sr, fw_error *err)
 {
     fw_error_clear(err);
     if (!in || nin < FWB_IN_REQUIRED || nin > FWB_IN_N)
@@ -346,13 +443,30 @@ int fwb_transit_channel(const double *in, int nin, const double *seg, int nseg, 
     tc.duration_s = v[FWB_IN_DURATION_S];
 
     if ((rc = fw_grid_uniform(lo, hi, nn, w, err)) != FW_OK) goto done;
-    fw_closed_form_ship cs = {ship.lpp_m, ship.beam_m, ship.draft_m, ship.block_coefficient, 0.0};
-    src = fw_rao_closed_form_new(&cs, err);
-    if (!src) {
-        rc = err && err->code ? err->code : FW_ENOMEM;
-        goto done;
+    const fw_rao_source *use = NULL;
+    scaled_src sc;
+    fw_rao_source scaled;
+    if (table_src) {
+        use = table_src;
+        if (table_draft_m > 0.0 && table_draft_m != ship.draft_m) {
+            sc.inner = table_src;
+            sc.scale = table_draft_m / ship.draft_m;
+            scaled = *table_src;
+            scaled.ctx = &sc;
+            scaled.eval = scaled_eval;
+            scaled.ctx_free = NULL;
+            use = &scaled;
+        }
+    } else {
+        fw_closed_form_ship cs = {ship.lpp_m, ship.beam_m, ship.draft_m, ship.block_coefficient, 0.0};
+        src = fw_rao_closed_form_new(&cs, err);
+        if (!src) {
+            rc = err && err->code ? err->code : FW_ENOMEM;
+            goto done;
+        }
+        use = src;
     }
-    t = fw_transit_new(&tc, src, w, nn, err);
+    t = fw_transit_new(&tc, use, w, nn, err);
     if (!t) {
         rc = err && err->code ? err->code : FW_ENOMEM;
         goto done;

@@ -433,6 +433,10 @@
             var box = document.querySelector('#' + figs[i].getAttribute('data-section') + ' .charts');
             if (box) box.appendChild(figs[i]);
         }
+        (R.charts || []).forEach(function (c) {
+            var box = c.skipped && document.querySelector('#' + c.section + ' .charts');
+            if (box) box.appendChild(el('p', {cls: 'note', text: 'Chart ' + c.name + ' not drawn: ' + c.skipped + '.'}));
+        });
     }
 
     /* ------------------------------------------------------------ 6. what-if */
@@ -443,13 +447,44 @@
         var status = document.getElementById('wi-status');
         var form = document.getElementById('wi-form');
         var rao = (tc.rao && tc.rao.source) || 'closed-form';
-        if (rao !== 'closed-form') {
-            status.textContent = 'The what-if panel supports the closed-form transfer functions only; this case uses "' + rao + '" (docs/report.md).';
+        var WR = R.whatif_rao || null; /* the transfer-function table of a table or strip case (fairway report) */
+        if (rao !== 'closed-form' && !WR) {
+            status.textContent = 'This case uses "' + rao + '" transfer functions but the report holds no table for the panel (results.whatif_rao; docs/report.md).';
             status.className = 'status error';
             return;
         }
-        var T0 = ship.draft_m, minDepth = Infinity;
-        segs.forEach(function (s) { minDepth = Math.min(minDepth, s.depth_below_datum_m); });
+        var T0 = ship.draft_m, minDepth = Infinity, maxDepth = -Infinity;
+        segs.forEach(function (s) { minDepth = Math.min(minDepth, s.depth_below_datum_m); maxDepth = Math.max(maxDepth, s.depth_below_datum_m); });
+        /* the table's ranges bound the sliders: speed, direction, and the depth through the water level and the draft */
+        var TR = WR ? WR.ranges || {} : null, RT = null;
+        function floorTo(v, q) { return Math.floor(v / q + 1e-9) * q; }
+        function ceilTo(v, q) { return Math.ceil(v / q - 1e-9) * q; }
+        function r2(v) { return Number(v.toFixed(2)); }
+        var lim = {speed: [0.5, 20], dir: [0, 180], draft: [1, Math.max(2, Math.floor((minDepth + 8) * 10) / 10)], wl: [-5, 8]};
+        if (WR) {
+            var TD = WR.draft_m || T0;
+            if (TR.speed_kn) lim.speed = [r2(ceilTo(TR.speed_kn.min, 0.1)), r2(floorTo(TR.speed_kn.max, 0.1))];
+            if (TR.heading_deg) lim.dir = [Math.ceil(TR.heading_deg.min - 1e-9), Math.floor(TR.heading_deg.max + 1e-9)];
+            if (TR.depth_draft_ratio && finite(TR.depth_draft_ratio.min)) {
+                var rmax = finite(TR.depth_draft_ratio.max) ? TR.depth_draft_ratio.max : Infinity;
+                RT = {min: TR.depth_draft_ratio.min, max: rmax};
+                var wl0 = tc.water_level_m;
+                /* the design draft at any water level, and any draft at the design water level, stay inside the table */
+                lim.wl = [Math.max(-5, r2(ceilTo(RT.min * T0 - minDepth, 0.01))), Math.min(8, finite(rmax) ? r2(floorTo(rmax * T0 - maxDepth, 0.01)) : 8)];
+                lim.draft = [finite(rmax) ? r2(ceilTo((maxDepth + wl0) / rmax, 0.05)) : 1, r2(floorTo((minDepth + wl0) / RT.min, 0.05))];
+            }
+            var ds = WR.strip;
+            document.getElementById('wi-rao').textContent = 'Transfer functions: ' + (WR.source === 'strip' ? 'strip theory' : 'the "' + WR.source + '" table') +
+                ' for the design draft T₀ = ' + fmt(TD, 2) + ' m, tabulated at ' + WR.speed_m_s.length + ' speeds (' + fmt(TR.speed_kn.min, 1) + '–' +
+                fmt(TR.speed_kn.max, 1) + ' kn), ' + WR.heading_rad.length + ' headings (' + fmt(TR.heading_deg.min, 0) + '–' + fmt(TR.heading_deg.max, 0) +
+                '°), ' + WR.omega_rad_s.length + ' frequencies (' + fmt(TR.omega_rad_s.min, 2) + '–' + fmt(TR.omega_rad_s.max, 2) + ' rad/s)' +
+                (RT ? ' and ' + WR.depth_m.length + ' depths (h/T₀ ' + fmt(RT.min, 2) + '–' + fmt(RT.max, 2) + ')' : ' (no depth axis)') +
+                (ds ? ', ' + ds.n_stations + ' stations, ' + ds.n_panels + ' panels per half section' : '') +
+                ', interpolated between the nodes (docs/rao_tables.md). The transfer functions stay the design draft’s, read at the actual h/T of each segment; ' +
+                'squat and clearance follow the draft. Values outside the table are refused. Section 3 used its own table at the case’s exact depths, ' +
+                'so at the design condition the panel differs from it by the interpolation between depth nodes.';
+        }
+        function within(k) { return {min: lim[k][0], max: lim[k][1]}; }
         var design = {
             hs: (tc.sea || {}).hs_m, tz: (tc.sea || {}).tz_s, dir: ukc.heading_deg,
             speed: tc.transit && finite(tc.transit.speed_kn) ? tc.transit.speed_kn : ukc.speed_kn,
@@ -458,17 +493,22 @@
         var FIELDS = [
             {k: 'hs', label: 'Significant wave height Hs', u: 'm', min: 0.05, max: 6, step: 0.05, d: 2},
             {k: 'tz', label: 'Zero-crossing period Tz', u: 's', min: 2, max: 20, step: 0.1, d: 1},
-            {k: 'dir', label: 'Wave direction relative to the ship', u: '\u00b0', min: 0, max: 180, step: 1, d: 0,
-                hint: '0 following, 90 beam, 180 head seas'},
-            {k: 'speed', label: 'Speed through the water', u: 'kn', min: 0.5, max: 20, step: 0.1, d: 1},
-            {k: 'draft', label: 'Draft T', u: 'm', min: 1, max: Math.max(2, Math.floor((minDepth + 8) * 10) / 10), step: 0.05, d: 2,
-                hint: 'the closed-form RAO and the squat follow the draft'},
-            {k: 'wl', label: 'Water level above chart datum', u: 'm', min: -5, max: 8, step: 0.01, d: 2},
+            {k: 'dir', label: 'Wave direction relative to the ship', u: '\u00b0', min: lim.dir[0], max: lim.dir[1], step: 1, d: 0,
+                hint: '0 following, 90 beam, 180 head seas' + (WR ? ' (the table\u2019s range)' : '')},
+            {k: 'speed', label: 'Speed through the water', u: 'kn', min: lim.speed[0], max: lim.speed[1], step: 0.1, d: 1},
+            {k: 'draft', label: 'Draft T', u: 'm', min: lim.draft[0], max: lim.draft[1], step: 0.05, d: 2,
+                hint: WR ? 'squat and clearance follow the draft; the transfer functions are the design draft\u2019s at the actual h/T'
+                    : 'the closed-form RAO and the squat follow the draft'},
+            {k: 'wl', label: 'Water level above chart datum', u: 'm', min: lim.wl[0], max: lim.wl[1], step: 0.01, d: 2},
             {k: 'alpha', label: 'Acceptable P(touch) per transit \u03b1', u: '', min: 1e-8, max: 0.1, log: true, d: 0,
                 hint: 'slider in log10 \u03b1; type e.g. 3e-5'}
         ];
         var state = {}, inputs = {};
         FIELDS.forEach(function (f) { state[f.k] = design[f.k]; });
+        (function () {
+            /* a design value outside the table's range (it cannot start there) */
+            FIELDS.forEach(function (f) { if (!(state[f.k] >= f.min && state[f.k] <= f.max)) state[f.k] = Math.min(f.max, Math.max(f.min, state[f.k])); });
+        }());
 
         /* the controls */
         FIELDS.forEach(function (f) {
@@ -571,6 +611,18 @@
             };
             if (tc.omega_rad_s) opts.omega_rad_s = tc.omega_rad_s;
             if (tc.transit && finite(tc.transit.duration_s)) opts.duration_s = tc.transit.duration_s;
+            if (tab) {
+                opts.rao_table = tab;
+                opts.rao_table_draft_m = WR.draft_m || T0;
+                if (!tc.omega_rad_s) opts.omega_rad_s = {min: WR.omega_rad_s[0], max: WR.omega_rad_s[WR.omega_rad_s.length - 1], n: 300};
+                var bad = depthOutside();
+                if (bad) {
+                    var kk = changed === 'draft' ? 'draft' : 'wl';
+                    setMsg(kk, bad + ' The result shown is for the last valid input.');
+                    W.error = {ok: false, field: 'depth_m', message: bad};
+                    return;
+                }
+            }
             var r = fw.transit(opts);
             var tw = performance.now() - t0;
             if (!r.ok) {
@@ -602,8 +654,20 @@
             timeOut.textContent = dt.toFixed(2) + ' ms (median of the last ' + sorted.length + ': ' +
                 sorted[Math.floor(sorted.length / 2)].toFixed(2) + ' ms; goal < 16 ms)';
         }
+        /* the table holds h/T0 from RT.min to RT.max: each segment's h/T must be inside (read at h T0 / T) */
+        function depthOutside() {
+            if (!RT) return null;
+            for (var i = 0; i < segs.length; i++) {
+                var h = segs[i].depth_below_datum_m + state.wl, q = h / state.draft;
+                if (!(q >= RT.min * (1 - 1e-9) && q <= RT.max * (1 + 1e-9)))
+                    return 'Outside the transfer-function table: h/T = ' + fmt(q, 3) + ' in segment ' + (segs[i].name || i) + ' (depth ' + fmt(h, 2) +
+                        ' m, draft ' + fmt(state.draft, 2) + ' m); the table covers h/T ' + fmt(RT.min, 2) + ' to ' + fmt(RT.max, 2) + '.';
+            }
+            return null;
+        }
         function fieldOf(f) {
             if (!f) return null;
+            if (/depth_m/.test(f)) return 'wl';
             if (/hs_m/.test(f)) return 'hs';
             if (/tz_s/.test(f)) return 'tz';
             if (/alpha/.test(f)) return 'alpha';
@@ -746,7 +810,18 @@
             status.className = 'status error';
             return;
         }
+        var tab = null;
         fairwayApi.load(FairwayModule).then(function (f) {
+            if (WR) {
+                var t = f.raoTable(WR);
+                if (!t.ok) {
+                    status.textContent = 'The transfer-function table of results.whatif_rao was refused: ' + (t.field ? t.field + ': ' : '') + t.message;
+                    status.className = 'status error';
+                    return;
+                }
+                tab = t;
+                window.addEventListener('pagehide', function () { t.free(); });
+            }
             fw = f;
             status.textContent = 'fairway ' + f.version + ' (WebAssembly) ready: the inputs start at the design condition of section 1' +
                 (location.hash ? ', or at the state in the address' : '') + '.';

@@ -1,10 +1,11 @@
 'use strict';
 /*
- * The report of fixtures/report/campha_project.json in headless Chromium
+ * The report of fixtures/report/campha_project_small.json in headless Chromium
  * (Debian's /usr/bin/chromium driven by playwright-core; make check-browser).
  *
- * Makes the report with the native CLI, opens DIR/index.html from file://, and
- * checks: no console error, no page error, no request other than file: and data:
+ * Makes the report with the native CLI (strip theory; the native side of the
+ * comparisons uses the page's own table, results.whatif_rao written as a CSV
+ * table source), opens DIR/index.html from file://, and checks: no console error, no page error, no request other than file: and data:
  * URLs; the what-if state loads from the URL fragment; the Hs slider moved with
  * the keyboard changes P(touch), and P(touch) and beta equal `fairway ukc` on the
  * same case with that Hs (relative difference <= 1e-9); a typed value is taken
@@ -29,18 +30,37 @@ const FAIRWAY = process.env.FAIRWAY || path.join(ROOT, 'build', 'fftw', 'fairway
 const WASM = process.env.FAIRWAY_WASM || path.join(ROOT, 'build', 'wasm', 'fairway.js');
 const OUT = process.env.REPORT_OUT || path.join(ROOT, 'build', 'fftw', 'report-test');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const PROJECT = path.join(ROOT, 'fixtures', 'report', 'campha_project.json');
-const TRANSIT = path.join(ROOT, 'fixtures', 'cases', 'campha_bulk65k.json');
+/* the strip project on small grids (the full one, fixtures/report/campha_project.json, is make demo's) */
+const PROJECT = path.join(ROOT, 'fixtures', 'report', 'campha_project_small.json');
+/* the project's transit case (strip theory); the native side uses the what-if table of results.json */
+const TRANSIT = path.join(ROOT, 'fixtures', 'report', 'campha_transit_strip.json');
+let TABLE_CSV = null;
 const REL = 1e-9;
 
 function rel(a, b) {
     if (a === b) return 0;
     return Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b));
 }
-/* `fairway ukc` on the transit case with the sea state changed */
+/* results.whatif_rao as a fairway CSV table (docs/rao_tables.md; 17 digits): the page's table for `fairway ukc` */
+function writeTableCsv(w, file) {
+    const L = ['# x_ref_m = ' + w.x_ref_m.toPrecision(17), 'speed_kn,heading_deg,omega_rad_s,depth_m,heave_amp_m_per_m,heave_phase_deg,pitch_amp_rad_per_m,pitch_phase_deg'];
+    const ns = w.speed_m_s.length, nh = w.heading_rad.length, nw = w.omega_rad_s.length;
+    const g = (v) => v.toPrecision(17);
+    w.depth_m.forEach((d, id) => {
+        for (let is = 0; is < ns; is++) for (let ih = 0; ih < nh; ih++) for (let iw = 0; iw < nw; iw++) {
+            const i = ((id * ns + is) * nh + ih) * nw + iw;
+            L.push([g(w.speed_m_s[is] / (1852 / 3600)), g(w.heading_rad[ih] * 180 / Math.PI), g(w.omega_rad_s[iw]), d === null ? 'deep' : g(d),
+                g(Math.hypot(w.heave_re[i], w.heave_im[i])), g(Math.atan2(w.heave_im[i], w.heave_re[i]) * 180 / Math.PI),
+                g(Math.hypot(w.pitch_re[i], w.pitch_im[i])), g(Math.atan2(w.pitch_im[i], w.pitch_re[i]) * 180 / Math.PI)].join(','));
+        }
+    });
+    fs.writeFileSync(file, L.join('\n') + '\n');
+}
+/* `fairway ukc` on the transit case with the sea state changed and the page's table as its rao source */
 function nativeUkc(sea) {
     const c = JSON.parse(fs.readFileSync(TRANSIT, 'utf8'));
     Object.assign(c.sea, sea);
+    c.rao = { source: 'table', file: TABLE_CSV };
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fairway-browser-'));
     const file = path.join(dir, 'case.json');
     fs.writeFileSync(file, JSON.stringify(c));
@@ -57,6 +77,8 @@ const problems = [], external = [];
 test.before(async () => {
     execFileSync(FAIRWAY, ['report', PROJECT, '-o', OUT, '--wasm', WASM, '--replications', '2', '--quiet'],
         { stdio: ['ignore', 'ignore', 'pipe'] });
+    TABLE_CSV = path.join(path.dirname(OUT), 'report-test-table.csv');
+    writeTableCsv(JSON.parse(fs.readFileSync(path.join(OUT, 'results.json'), 'utf8')).whatif_rao, TABLE_CSV);
     browser = await chromium.launch({
         executablePath: CHROMIUM,
         args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync']
@@ -168,11 +190,22 @@ test('a typed value out of range is refused with a message; the last result stay
         assert.equal(now.state.hs, last.state.hs);
         assert.equal(await outputValue('out-ptouch'), shown);
     }
-    /* a value the core refuses (the draft leaves no water in a segment) is named too */
+    /* a draft outside the table's range is refused by the field */
     await page.fill('#wi-draft', '21');
+    await page.press('#wi-draft', 'Enter');
+    assert.match(await page.$eval('#wi-draft-msg', (e) => e.textContent), /Out of range/);
+    /* a value the core refuses (the squat leaves no clearance in a segment) is named too */
+    await page.fill('#wi-draft', '15.9');
     await page.press('#wi-draft', 'Enter');
     assert.match(await page.$eval('#wi-draft-msg', (e) => e.textContent), /Refused by the model/);
     assert.equal((await state()).p_touch, last.p_touch);
+    /* in range by itself, but h/T outside the transfer-function table with that draft: refused beside the field */
+    await page.fill('#wi-wl', '-0.5');
+    await page.press('#wi-wl', 'Enter');
+    assert.match(await page.$eval('#wi-wl-msg', (e) => e.textContent), /Outside the transfer-function table/);
+    assert.equal((await state()).p_touch, last.p_touch);
+    await page.fill('#wi-wl', '2.3');
+    await page.press('#wi-wl', 'Enter');
     const text = await page.evaluate(() => document.body.innerText);
     assert.ok(!/NaN|undefined|Infinity/.test(text), 'no NaN, undefined or Infinity on the page');
     /* back to valid values */

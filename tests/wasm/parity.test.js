@@ -260,3 +260,102 @@ test('bad input: a segment of the channel is named', async () => {
     assertNoNaN(r);
     assert.equal(f.transit({ ship: c.ship, segments: [], water_level_m: 2.3, speed_kn: 10, heading_deg: 180, hs_m: 1.5, tz_s: 7, alpha: 3e-5 }).field, 'segments');
 });
+
+/* A transfer-function table (strip theory, written by `fairway rao` as CSV) in the module's memory
+ * (fairway.raoTable, as the report's what-if panel loads results.whatif_rao) against `fairway ukc` on a
+ * case whose rao source is that CSV table: both interpolate the same table, so the results agree to
+ * rounding (the CSV holds 17 digits; the page converts amplitude/phase itself). */
+function parseCsvTable(text) {
+    const lines = text.split('\n');
+    let xref = NaN, head = null;
+    const rows = [];
+    for (const l of lines) {
+        if (!l.trim()) continue;
+        if (l[0] === '#') { const m = /x_ref_m\s*=\s*(\S+)/.exec(l); if (m) xref = Number(m[1]); continue; }
+        const v = l.split(',');
+        if (!head) { head = v; continue; }
+        const o = {};
+        head.forEach((k, i) => { o[k] = v[i] === 'inf' || v[i] === 'deep' ? Infinity : Number(v[i]); });
+        rows.push(o);
+    }
+    const uniq = (k) => [...new Set(rows.map((r) => r[k]))].sort((a, b) => a - b);
+    const sp = uniq('speed_kn'), hd = uniq('heading_deg'), om = uniq('omega_rad_s'), dp = uniq('depth_m');
+    const n = dp.length * sp.length * hd.length * om.length;
+    const t = { speed_m_s: sp.map((v) => v * 1852 / 3600), heading_rad: hd.map((v) => v * Math.PI / 180), omega_rad_s: om,
+        depth_m: dp, heave_re: new Array(n), heave_im: new Array(n), pitch_re: new Array(n), pitch_im: new Array(n), x_ref_m: xref };
+    for (const r of rows) {
+        const i = ((dp.indexOf(r.depth_m) * sp.length + sp.indexOf(r.speed_kn)) * hd.length + hd.indexOf(r.heading_deg)) * om.length +
+            om.indexOf(r.omega_rad_s);
+        const ph = r.heave_phase_deg * Math.PI / 180, pp = r.pitch_phase_deg * Math.PI / 180;
+        t.heave_re[i] = r.heave_amp_m_per_m * Math.cos(ph); t.heave_im[i] = r.heave_amp_m_per_m * Math.sin(ph);
+        t.pitch_re[i] = r.pitch_amp_rad_per_m * Math.cos(pp); t.pitch_im[i] = r.pitch_amp_rad_per_m * Math.sin(pp);
+    }
+    return t;
+}
+const tableVariants = [
+    ['design sea state, on the nodes', {}],
+    ['Hs 2 m, Tz 12 s, 9 kn, 165 deg (between nodes)', { sea: { hs_m: 2.0, tz_s: 12, heading_deg: 165 }, transit: { speed_kn: 9 } }],
+    ['Hs 1.2 m, Tz 10 s, 11 kn, 150 deg, water level 1.2 m', { sea: { hs_m: 1.2, tz_s: 10, heading_deg: 150 }, transit: { speed_kn: 11 }, water_level_m: 1.2 }]
+];
+test('transit with a strip-theory table (fairway.raoTable) matches fairway ukc with that table as source', async (t) => {
+    const f = await fairway();
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fairway-wasm-tab-'));
+    try {
+        const csv = path.join(dir, 'table.csv');
+        /* the coarse strip grid of fixtures/cases/campha_policy_strip_small.json (fast): 3 speeds x 2 headings x 3 depths x 10 omega */
+        execFileSync(FAIRWAY, ['rao', path.join(ROOT, 'fixtures', 'cases', 'campha_policy_strip_small.json'), '-o', csv,
+            '--speeds-kn', '8,10,12', '--headings-deg', '150,180', '--depth-m', '14.5,16,18'], { stdio: ['ignore', 'pipe', 'pipe'] });
+        const table = parseCsvTable(fs.readFileSync(csv, 'utf8'));
+        assert.equal(table.heave_re.length, 180);
+        const tab = f.raoTable(table);
+        assert.equal(tab.ok, true, JSON.stringify(tab));
+        for (const [label, over] of tableVariants) {
+            await t.test(label, () => {
+                const c = fixture('campha_bulk65k.json');
+                c.rao = { source: 'table', file: csv };
+                Object.assign(c.sea, over.sea || {});
+                Object.assign(c.transit, over.transit || {});
+                if (over.water_level_m !== undefined) c.water_level_m = over.water_level_m;
+                const file = path.join(dir, 'case.json');
+                fs.writeFileSync(file, JSON.stringify(c));
+                const want = native(['ukc', file]);
+                const got = f.transit({
+                    ship: c.ship, segments: c.channel.segments, water_level_m: c.water_level_m, speed_kn: c.transit.speed_kn,
+                    heading_deg: c.sea.heading_deg, hs_m: c.sea.hs_m, tz_s: c.sea.tz_s, alpha: c.criterion.alpha, arrays: true,
+                    rao_table: tab, rao_table_draft_m: c.ship.draft_m, omega_rad_s: { min: 0.25, max: 1.6, n: 300 }
+                });
+                assert.equal(got.ok, true, JSON.stringify(got));
+                assert.equal(got.critical_segment, want.critical_segment);
+                for (const k of ['m0', 'm2', 'm4', 'squat_m', 'ukc_available_m', 'ukc_required_m', 'margin_m', 'significant_motion_m', 'duration_s'])
+                    close(`table ${k}`, got[k], want[k]);
+                close('table p_touch_transit', got.p_touch_transit, want.p_touch_transit, 1e-300);
+                assert.equal(got.allowed, want.allowed);
+                want.segments.forEach((s, i) => {
+                    for (const k of ['water_depth_m', 'ukc_required_m', 'margin_m']) close(`table segments[].${k}`, got.segments[i][k], s[k]);
+                    close('table segments[].p_touch', got.segments[i].p_touch, s.p_touch, 1e-300);
+                });
+                assertNoNaN(got);
+            });
+        }
+        /* outside the table: a named error, no NaN; a draft other than the table's reads it at the same h/T */
+        const base = fixture('campha_bulk65k.json');
+        const o = { ship: base.ship, segments: base.channel.segments, water_level_m: 2.3, speed_kn: 10, heading_deg: 180, hs_m: 1.5,
+            tz_s: 7, alpha: 3e-5, rao_table: tab, rao_table_draft_m: 13, omega_rad_s: { min: 0.25, max: 1.6, n: 300 } };
+        const outside = f.transit({ ...o, speed_kn: 14 });
+        assert.equal(outside.ok, false);
+        assert.equal(outside.field, 'speed_kn');
+        const deep = f.transit({ ...o, water_level_m: 6 });
+        assert.equal(deep.ok, false);
+        assert.equal(deep.field, 'depth_m');
+        const a = f.transit(o), b = f.transit({ ...o, ship: { ...base.ship, draft_m: 12.5 } });
+        assert.equal(a.ok && b.ok, true, JSON.stringify(b));
+        assert.notEqual(a.m0, b.m0);
+        const bad = f.raoTable({ ...table, omega_rad_s: table.omega_rad_s.slice().reverse() });
+        assert.equal(bad.ok, false);
+        assert.equal(bad.field, 'omega_rad_s');
+        tab.free();
+        assert.equal(f.transit(o).field, 'rao_table');
+    } finally {
+        fs.rmSync(dir, { recursive: true, force: true });
+    }
+});

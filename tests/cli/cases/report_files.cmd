@@ -1,1 +1,1 @@
-$FAIRWAY report $FIX/report/campha_project.json -o r --no-whatif --no-simulation --quiet 2>/dev/null && ls -A . r r/charts && grep -c "<figure class=\"chart\"" r/index.html && grep -c "FairwayModule" r/index.html; rm -rf r
+$FAIRWAY report $FIX/report/campha_project_closed.json -o r --no-whatif --no-simulation --quiet 2>/dev/null && ls -A . r r/charts && grep -c "<figure class=\"chart\"" r/index.html && grep -c "FairwayModule" r/index.html; rm -rf r
