@@ -355,7 +355,7 @@ static int chart_response(const char *in, double kc_max, chart **out)
         double f = (swmax > 0.0 && srmax > 0.0) ? srmax / swmax : 1.0;
         for (size_t i = 0; i < n; i++) sw[i] *= f;
         char wlabel[96];
-        snprintf(wlabel, sizeof wlabel, "wave S\xCE\xB7(\xCF\x89) \xC3\x97 %.3g (scaled to the response peak)", f);
+        snprintf(wlabel, sizeof wlabel, "wave S\xCE\xB7(\xCF\x89) \xC3\x97 %.3g (scaled)", f);
         c = chart_new(title);
         bad = !c;
         bad = bad || chart_axis(c, CHART_X, "\xCF\x89", "rad/s", CHART_LINEAR);

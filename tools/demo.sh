@@ -2,17 +2,19 @@
 # make demo: the main job on the embedded default cases.
 #  1. the design sea state (fixtures/cases/default.json): spectrum, moments, a
 #     synthesised ensemble of records and their Welch PSD;
-#  2. the Cam Pha outer channel and the 65,000 DWT bulk carrier of thesis Table 5.1
-#     (fixtures/cases/campha_bulk65k.json): the grounding risk of one transit and
-#     the entrance policy over Hs x Tz, with charts;
-#  3. the lifetime simulation grid of Table 6.4 (fixtures/campha/case.json) and its optimum;
+#  2. the Cam Pha outer channel and the 65,000 DWT bulk carrier of thesis Table 5.1 with
+#     strip-theory transfer functions on a hull generated from its particulars
+#     (fixtures/cases/campha_bulk65k_strip.json): the grounding risk of one transit (beside the
+#     closed form) and the entrance policy over Hs x Tz, with charts;
+#  3. the lifetime simulation grid of Table 6.4 with strip theory (fixtures/campha/case_strip.json)
+#     and its optimum;
 #  4. the static HTML report of the Cam Pha project (fixtures/report/campha_project.json: strip-theory
 #     transfer functions for the transit, the policy and the simulation; about a minute on 2 threads) with
 #     its WebAssembly what-if panel on the strip table (needs build/wasm/fairway.js: `make demo` runs `make wasm`).
 set -eu
 BIN=$1
 CASE=fixtures/cases/default.json
-CAMPHA=fixtures/cases/campha_bulk65k.json
+CAMPHA=fixtures/cases/campha_bulk65k_strip.json
 OUTDIR=build/demo
 mkdir -p "$OUTDIR"
 echo "fairway demo"
@@ -31,15 +33,18 @@ echo "== 2. one transit of the 65,000 DWT bulk carrier, Cam Pha outer channel: $
 "$BIN" ukc "$CAMPHA" -o "$OUTDIR/ukc.json" 2>"$OUTDIR/ukc.warnings"
 grep -E '^	"(squat_m|ukc_available_m|ukc_required_m|margin_m|p_touch_transit|allowed)"' "$OUTDIR/ukc.json" | sed 's/^[[:space:]]*/  /'
 sed 's/^/  /' "$OUTDIR/ukc.warnings"
+"$BIN" ukc fixtures/cases/campha_bulk65k.json -o "$OUTDIR/ukc_closed_form.json" 2>/dev/null
+echo "  the same transit with the closed-form transfer functions (not valid at this h/T):"
+grep -E '^	"(ukc_required_m|p_touch_transit)"' "$OUTDIR/ukc_closed_form.json" | sed 's/^[[:space:]]*/    /'
 "$BIN" chart ptouch "$CAMPHA" --kc-max 0.2 -o "$OUTDIR/ptouch.png" 2>/dev/null
 echo
-echo "== 3. entrance policy (required depth/draft, largest draft, beta/Hs)"
-"$BIN" policy fixtures/cases/campha_policy.json --format table 2>/dev/null
+echo "== 3. entrance policy with strip theory (required depth/draft, largest draft, beta/Hs)"
+"$BIN" policy fixtures/report/campha_policy_strip.json --format table 2>/dev/null
 echo
 echo "== 4. lifetime simulation of the Cam Pha channel: 5 bed levels x 3 speeds x 5 traffic levels,"
-echo "     50 replications of 360 days (fixtures/campha/case.json, thesis Table 6.4)"
-"$BIN" optimize fixtures/campha/case.json --threads 2 --quiet -o "$OUTDIR/optimize.json" --csv "$OUTDIR/optimize.csv" 2>/dev/null
-echo "  least-cost bed level for each speed and number of ships per year (closed-form RAO: indicative):"
+echo "     50 replications of 360 days, strip theory (fixtures/campha/case_strip.json, thesis Table 6.4; ~25 s)"
+"$BIN" optimize fixtures/campha/case_strip.json --threads 2 --quiet -o "$OUTDIR/optimize.json" --csv "$OUTDIR/optimize.csv" 2>/dev/null
+echo "  least-cost bed level for each speed and number of ships per year (strip theory; the cross-section is assumed, docs/simulation.md):"
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
          { key = $col["speed_kn"] " " $col["ships_per_year"]; c = $col["cost_total_usd"] + 0
            if (!(key in best) || c < best[key]) { best[key] = c; bed[key] = $col["bed_level_m"]; wait[key] = $col["waiting_h_mean"] } }
@@ -52,5 +57,5 @@ WASM=${FAIRWAY_WASM:-build/wasm/fairway.js}
 "$BIN" report fixtures/report/campha_project.json -o "$OUTDIR/report" --wasm "$WASM" --quiet 2>/dev/null
 echo "  $OUTDIR/report/index.html ($(wc -c < "$OUTDIR/report/index.html") bytes, self-contained), results.json, charts/"
 echo
-echo "outputs in $OUTDIR/: spectrum.json records.csv psd.json ukc.json optimize.json optimize.csv spectrum.png ptouch.png report/"
+echo "outputs in $OUTDIR/: spectrum.json records.csv psd.json ukc.json ukc_closed_form.json optimize.json optimize.csv spectrum.png ptouch.png report/"
 echo "open the report: file://$(pwd)/$OUTDIR/report/index.html"

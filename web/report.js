@@ -44,6 +44,8 @@
     function fmtP(v, short) {
         if (!finite(v)) return '\u2013';
         if (v === 0) return short ? '< 1e-300' : '< 1e-300 (0 in double precision)';
+        /* below 1e-12 the value only says "negligible": the model is not that accurate */
+        if (v < 1e-12) return short ? '< 1e-12' : '< 1e-12 (negligible; ' + v.toExponential(1) + ')';
         return v.toExponential(2);
     }
     function usd(v) {
