@@ -24,6 +24,9 @@ char *cli_read_file(const char *path, size_t *len);
 /* The extension of the file name in path, with its dot (".png"), or "" (a dot in a folder name does not count). */
 const char *cli_path_ext(const char *path);
 
+/* Sort v ascending and drop exact repeats in place; returns the new count. */
+size_t cli_sort_uniq(double *v, size_t n);
+
 /* Parse a JSON case file. On error prints "fairway: PATH: ..." and returns NULL. */
 cJSON *cli_load_json(const char *path);
 

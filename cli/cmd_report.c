@@ -9,7 +9,6 @@
 
 #include <dirent.h>
 #include <errno.h>
-#include <pthread.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -404,49 +403,7 @@ static const double wi_speeds_kn[] = {5.0, 7.5, 10.0, 12.5, 15.0};
 static const double wi_headings_deg[] = {90.0, 120.0, 150.0, 180.0};
 static const double wi_ratios[] = {1.01, 1.05, 1.1, 1.2, 1.35, 1.55, 2.0};
 
-typedef struct wi_job {
-    const fw_strip_ship *ship;
-    fw_strip_grid g; /* one speed, one depth */
-    fw_rao_table *t;
-    fw_strip_info info;
-    fw_error err;
-    int rc;
-} wi_job;
 
-typedef struct wi_pool {
-    wi_job *jobs;
-    size_t n, next;
-    pthread_mutex_t mu;
-} wi_pool;
-
-static void *wi_worker(void *arg)
-{
-    wi_pool *p = arg;
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        size_t i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        if (i >= p->n) return NULL;
-        wi_job *j = &p->jobs[i];
-        memset(&j->err, 0, sizeof j->err);
-        j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
-    }
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static size_t sort_uniq(double *v, size_t n)
-{
-    qsort(v, n, sizeof *v, cmp_double);
-    size_t m = 0;
-    for (size_t i = 0; i < n; i++)
-        if (!m || v[i] != v[m - 1]) v[m++] = v[i];
-    return m;
-}
 
 /* Strip theory on the what-if grid, the (speed, depth) pairs shared out over threads; one merged table. */
 static int wi_strip_table(const transit_case *c, const project *pj, size_t threads, fw_rao_table **out, size_t *n_regularised)
@@ -463,57 +420,19 @@ static int wi_strip_table(const transit_case *c, const project *pj, size_t threa
     for (size_t i = 0; i < n2; i++) hd[nh++] = lh[i] * 3.14159265358979323846 / 180.0;
     hd[nh++] = c->tc.heading_rad;
     for (size_t i = 0; i < n3; i++) dp[nd++] = lr[i] * c->tc.ship.draft_m;
-    ns = sort_uniq(sp, ns);
-    nh = sort_uniq(hd, nh);
-    nd = sort_uniq(dp, nd);
-    size_t nj = ns * nd, nw = c->strip_n_omega;
-    wi_job *jobs = calloc(nj, sizeof *jobs);
-    if (!jobs) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    for (size_t id = 0; id < nd; id++)
-        for (size_t is = 0; is < ns; is++) {
-            wi_job *j = &jobs[id * ns + is];
-            j->ship = &c->strip_ship;
-            fw_strip_grid g = {&sp[is], 1, hd, nh, c->strip_omega, nw, &dp[id], 1};
-            j->g = g;
-        }
-    wi_pool pool = {jobs, nj, 0, PTHREAD_MUTEX_INITIALIZER};
-    pthread_t th[64];
-    size_t nth = 0;
-    for (size_t i = 1; i < threads && i < 64 && i < nj; i++)
-        if (pthread_create(&th[nth], NULL, wi_worker, &pool) == 0) nth++;
-    wi_worker(&pool);
-    for (size_t i = 0; i < nth; i++) pthread_join(th[i], NULL);
-    int rc = 0;
-    fw_rao_table *t = NULL;
-    for (size_t i = 0; i < nj && !rc; i++)
-        if (jobs[i].rc != FW_OK) rc = cli_core_error(c->file, "rao", &jobs[i].err);
+    ns = cli_sort_uniq(sp, ns);
+    nh = cli_sort_uniq(hd, nh);
+    nd = cli_sort_uniq(dp, nd);
+    fw_strip_grid g = {sp, ns, hd, nh, c->strip_omega, c->strip_n_omega, dp, nd};
+    fw_strip_info info;
     fw_error err = {0};
-    if (!rc && !(t = fw_rao_table_new(ns, nh, nw, nd, &err))) rc = cli_core_error(c->file, "rao", &err);
-    if (!rc) {
-        memcpy(t->speed_m_s, sp, ns * sizeof *sp);
-        memcpy(t->heading_rad, jobs[0].t->heading_rad, nh * sizeof *hd);
-        memcpy(t->omega_rad_s, jobs[0].t->omega_rad_s, nw * sizeof *t->omega_rad_s);
-        memcpy(t->depth_m, dp, nd * sizeof *dp);
-        t->x_ref_m = jobs[0].t->x_ref_m;
-        t->lpp_m = jobs[0].t->lpp_m;
-        t->beam_m = jobs[0].t->beam_m;
-        t->draft_m = jobs[0].t->draft_m;
-        t->gravity_m_s2 = jobs[0].t->gravity_m_s2;
-        snprintf(t->source, sizeof t->source, "strip");
-        *n_regularised = 0;
-        for (size_t id = 0; id < nd; id++)
-            for (size_t is = 0; is < ns; is++) {
-                const fw_rao_table *q = jobs[id * ns + is].t;
-                *n_regularised += jobs[id * ns + is].info.n_regularised;
-                size_t src = fw_rao_table_index(q, 0, 0, 0, 0), dst = fw_rao_table_index(t, id, is, 0, 0);
-                memcpy(&t->heave[dst], &q->heave[src], nh * nw * sizeof *t->heave);
-                memcpy(&t->pitch[dst], &q->pitch[src], nh * nw * sizeof *t->pitch);
-            }
-        *out = t;
-    }
-    for (size_t i = 0; i < nj; i++) fw_rao_table_free(jobs[i].t);
-    free(jobs);
-    return rc;
+    fw_rao_table *t = NULL;
+    if (transit_case_strip_compute(&c->strip_ship, &g, threads, &t, &info, &err) != FW_OK)
+        return cli_core_error(c->file, "rao", &err);
+    snprintf(t->source, sizeof t->source, "strip");
+    *n_regularised = info.n_regularised;
+    *out = t;
+    return 0;
 }
 
 static void wi_range(cJSON *o, const char *key, double lo, double hi)

@@ -395,90 +395,6 @@ done:
  * water depths on h/T nodes that bracket every depth the bed levels and the tide can give, at the
  * design draft. Lighter drafts (partial loading) use the design draft's transfer functions
  * (interpolated at their own h/T): an approximation stated in docs/simulation.md. */
-typedef struct strip_job {
-    const fw_strip_ship *ship;
-    fw_strip_grid g; /* one speed */
-    fw_rao_table *t;
-    fw_strip_info info;
-    fw_error err;
-    int rc;
-} strip_job;
-
-static void *strip_worker(void *arg)
-{
-    strip_job *j = arg;
-    j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
-    return NULL;
-}
-
-/* fw_strip_compute with the speeds shared out over threads (each speed is independent), merged into one table. */
-static int strip_compute_threads(const fw_strip_ship *ship, const fw_strip_grid *g, size_t threads, fw_rao_table **out,
-                                 fw_strip_info *info, fw_error *err)
-{
-    if (threads <= 1 || g->n_speed <= 1) return fw_strip_compute(ship, g, out, NULL, info, err);
-    strip_job *j = calloc(g->n_speed, sizeof *j);
-    pthread_t *th = calloc(g->n_speed, sizeof *th);
-    int *started = calloc(g->n_speed, sizeof *started);
-    int rc = FW_OK;
-    if (!j || !th || !started) { free(j); free(th); free(started); return fw_error_set(err, FW_ENOMEM, NULL, "out of memory"); }
-    for (size_t s0 = 0; s0 < g->n_speed; s0 += threads) {
-        size_t s1 = s0 + threads < g->n_speed ? s0 + threads : g->n_speed;
-        for (size_t i = s0; i < s1; i++) {
-            j[i].ship = ship;
-            j[i].g = *g;
-            j[i].g.speed_m_s = &g->speed_m_s[i];
-            j[i].g.n_speed = 1;
-            started[i] = i > s0 && pthread_create(&th[i], NULL, strip_worker, &j[i]) == 0;
-        }
-        strip_worker(&j[s0]);
-        for (size_t i = s0 + 1; i < s1; i++) {
-            if (started[i]) pthread_join(th[i], NULL);
-            else strip_worker(&j[i]);
-        }
-    }
-    for (size_t i = 0; i < g->n_speed && rc == FW_OK; i++)
-        if (j[i].rc != FW_OK) { rc = j[i].rc; *err = j[i].err; }
-    fw_rao_table *t = NULL;
-    if (rc == FW_OK) {
-        t = fw_rao_table_copy(j[0].t, err);
-        fw_rao_table *m = t ? fw_rao_table_new(g->n_speed, t->n_heading, t->n_omega, t->n_depth, err) : NULL;
-        if (!m) rc = err->code ? err->code : FW_ENOMEM;
-        else {
-            /* grids and metadata of the first, every speed's values */
-            memcpy(m->heading_rad, t->heading_rad, t->n_heading * sizeof *m->heading_rad);
-            memcpy(m->omega_rad_s, t->omega_rad_s, t->n_omega * sizeof *m->omega_rad_s);
-            if (t->n_depth) memcpy(m->depth_m, t->depth_m, t->n_depth * sizeof *m->depth_m);
-            m->x_ref_m = t->x_ref_m;
-            memcpy(m->source, t->source, sizeof m->source);
-            memcpy(m->ship, t->ship, sizeof m->ship);
-            m->lpp_m = t->lpp_m; m->beam_m = t->beam_m; m->draft_m = t->draft_m; m->gravity_m_s2 = t->gravity_m_s2;
-            size_t nd = t->n_depth ? t->n_depth : 1;
-            for (size_t is = 0; is < g->n_speed; is++) {
-                m->speed_m_s[is] = g->speed_m_s[is];
-                for (size_t id = 0; id < nd; id++)
-                    for (size_t ih = 0; ih < t->n_heading; ih++)
-                        for (size_t iw = 0; iw < t->n_omega; iw++) {
-                            size_t a = fw_rao_table_index(j[is].t, id, 0, ih, iw), b = fw_rao_table_index(m, id, is, ih, iw);
-                            m->heave[b] = j[is].t->heave[a];
-                            m->pitch[b] = j[is].t->pitch[a];
-                        }
-            }
-            *info = j[0].info;
-            for (size_t is = 1; is < g->n_speed; is++) {
-                info->n_points += j[is].info.n_points;
-                info->n_regularised += j[is].info.n_regularised;
-            }
-            *out = m;
-        }
-        fw_rao_table_free(t);
-    }
-    for (size_t i = 0; i < g->n_speed; i++) fw_rao_table_free(j[i].t);
-    free(j);
-    free(th);
-    free(started);
-    return rc;
-}
-
 /* The strip table's depths start at 1.01 T: a shallower depth (the tide below the bed options' reach)
  * leaves no clearance after squat, so the transit fails on clearance, not on its transfer functions.
  * This view evaluates such depths at the table's shallowest node instead of refusing them. */
@@ -529,11 +445,7 @@ static int sim_strip_table(sim_case *c, size_t threads)
     size_t ns = 0;
     sp[ns++] = c->speed_kn * FW_KNOT_M_S;
     for (size_t i = 0; i < c->n_speed; i++) sp[ns++] = c->g_speed[i] * FW_KNOT_M_S;
-    for (size_t i = 1; i < ns; i++) /* sort and drop repeats */
-        for (size_t j = i; j > 0 && sp[j] < sp[j - 1]; j--) { double t = sp[j]; sp[j] = sp[j - 1]; sp[j - 1] = t; }
-    size_t m = 0;
-    for (size_t i = 0; i < ns; i++) if (m == 0 || sp[i] > sp[m - 1] * (1.0 + 1e-12)) sp[m++] = sp[i];
-    ns = m;
+    ns = cli_sort_uniq(sp, ns);
     static const double head_deg[] = {90.0, 120.0, 150.0, 180.0};
     double hd[sizeof head_deg / sizeof head_deg[0]];
     for (size_t i = 0; i < sizeof hd / sizeof hd[0]; i++) hd[i] = head_deg[i] * PI / 180.0;
@@ -574,7 +486,7 @@ static int sim_strip_table(sim_case *c, size_t threads)
     fw_strip_info info;
     fw_error err = {0};
     fw_rao_table *t = NULL;
-    if (strip_compute_threads(&ship, &g, threads, &t, &info, &err) != FW_OK) return cli_core_error(c->file, "rao", &err);
+    if (transit_case_strip_compute(&ship, &g, threads, &t, &info, &err) != FW_OK) return cli_core_error(c->file, "rao", &err);
     fw_rao_source *ts = fw_rao_source_from_table(t, &err);
     fw_rao_table_free(t);
     c->rao_src = ts ? clamp_source(ts, dep[0], &err) : NULL;

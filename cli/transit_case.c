@@ -5,6 +5,7 @@
 #include "hull_case.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -292,21 +293,7 @@ static int parse_strip(const char *file, const cJSON *root, const cJSON *o, tran
     return 0;
 }
 
-static int cmp_dbl(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
-/* Sorted distinct values (exact duplicates dropped). */
-static size_t uniq(double *v, size_t n)
-{
-    qsort(v, n, sizeof *v, cmp_dbl);
-    size_t m = 0;
-    for (size_t i = 0; i < n; i++)
-        if (m == 0 || v[i] != v[m - 1]) v[m++] = v[i];
-    return m;
-}
 
 /* Depth/draft ratios added as depth nodes when the case has a policy block (the level search). */
 static const double policy_ratios[] = {1.02, 1.05, 1.1, 1.2, 1.35, 1.5, 2.0, 3.0};
@@ -328,12 +315,12 @@ static int strip_nodes(const char *file, const cJSON *root, transit_case *c)
         for (size_t i = 0; i < nr; i++) c->strip_depth[nd++] = policy_ratios[i] * c->tc.ship.draft_m;
         c->strip_depth[nd++] = INFINITY;
     }
-    c->strip_n_depth = uniq(c->strip_depth, nd);
+    c->strip_n_depth = cli_sort_uniq(c->strip_depth, nd);
     size_t nh = 0;
     c->strip_heading[nh++] = c->heading_deg * PI / 180.0;
     for (const cJSON *h = ph ? ph->child : NULL; h; h = h->next)
         if (cJSON_IsNumber(h) && h->valuedouble >= 0.0 && h->valuedouble <= 180.0) c->strip_heading[nh++] = h->valuedouble * PI / 180.0;
-    c->strip_n_heading = uniq(c->strip_heading, nh);
+    c->strip_n_heading = cli_sort_uniq(c->strip_heading, nh);
     (void)file;
     return 0;
 }
@@ -369,7 +356,7 @@ fw_strip_factory *transit_case_strip_factory(const transit_case *c, fw_error *er
     for (size_t i = 0; i < c->strip_n_depth; i++) d[nd++] = c->strip_depth[i];
     for (size_t i = 0; i < nr; i++) d[nd++] = policy_ratios[i] * c->tc.ship.draft_m;
     d[nd++] = INFINITY;
-    nd = uniq(d, nd);
+    nd = cli_sort_uniq(d, nd);
     double sp = c->tc.speed_m_s;
     fw_strip_grid g = {&sp, 1, c->strip_heading, c->strip_n_heading, c->strip_omega, c->strip_n_omega, d, nd};
     fw_strip_factory *f = fw_strip_factory_new(&c->strip_ship, &g, 0, err);
@@ -573,4 +560,97 @@ int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const 
     if (c->rao_kind == TC_RAO_TABLE)
         return fw_policy_compute(tc, fw_rao_factory_shared, c->src, g, alpha, c->grid.omega, c->grid.n, cells, err);
     return fw_policy_compute(tc, fw_rao_factory_closed_form, NULL, g, alpha, c->grid.omega, c->grid.n, cells, err);
+}
+
+/* ------------------------------------------------------------ strip tables on threads */
+
+typedef struct strip_job {
+    const fw_strip_ship *ship;
+    fw_strip_grid g; /* one speed, one depth */
+    fw_rao_table *t;
+    fw_strip_info info;
+    fw_error err;
+    int rc;
+} strip_job;
+
+typedef struct strip_pool {
+    strip_job *jobs;
+    size_t n, next;
+    pthread_mutex_t mu;
+} strip_pool;
+
+static void *strip_worker(void *arg)
+{
+    strip_pool *p = arg;
+    for (;;) {
+        pthread_mutex_lock(&p->mu);
+        size_t i = p->next++;
+        pthread_mutex_unlock(&p->mu);
+        if (i >= p->n) return NULL;
+        strip_job *j = &p->jobs[i];
+        memset(&j->err, 0, sizeof j->err);
+        j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
+    }
+}
+
+int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g, size_t threads, fw_rao_table **out,
+                               fw_strip_info *info, fw_error *err)
+{
+    const size_t ns = g->n_speed, nd = g->n_depth, nh = g->n_heading, nw = g->n_omega, nj = ns * nd;
+    if (threads <= 1 || nj <= 1) return fw_strip_compute(ship, g, out, NULL, info, err);
+    strip_job *jobs = calloc(nj, sizeof *jobs);
+    if (!jobs) return fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
+    for (size_t id = 0; id < nd; id++)
+        for (size_t is = 0; is < ns; is++) {
+            strip_job *j = &jobs[id * ns + is];
+            j->ship = ship;
+            j->g = *g;
+            j->g.speed_m_s = &g->speed_m_s[is];
+            j->g.n_speed = 1;
+            j->g.depth_m = &g->depth_m[id];
+            j->g.n_depth = 1;
+        }
+    strip_pool pool = {jobs, nj, 0, PTHREAD_MUTEX_INITIALIZER};
+    pthread_t th[64];
+    size_t nth = 0;
+    for (size_t i = 1; i < threads && i < 64 && i < nj; i++)
+        if (pthread_create(&th[nth], NULL, strip_worker, &pool) == 0) nth++;
+    strip_worker(&pool);
+    for (size_t i = 0; i < nth; i++) pthread_join(th[i], NULL);
+    int rc = FW_OK;
+    for (size_t i = 0; i < nj && rc == FW_OK; i++)
+        if (jobs[i].rc != FW_OK) { rc = jobs[i].rc; if (err) *err = jobs[i].err; }
+    fw_rao_table *t = NULL;
+    if (rc == FW_OK && !(t = fw_rao_table_new(ns, nh, nw, nd, err))) rc = err && err->code ? err->code : FW_ENOMEM;
+    if (rc == FW_OK) {
+        const fw_rao_table *q0 = jobs[0].t;
+        memcpy(t->speed_m_s, g->speed_m_s, ns * sizeof *t->speed_m_s);
+        memcpy(t->heading_rad, q0->heading_rad, nh * sizeof *t->heading_rad);
+        memcpy(t->omega_rad_s, q0->omega_rad_s, nw * sizeof *t->omega_rad_s);
+        memcpy(t->depth_m, g->depth_m, nd * sizeof *t->depth_m);
+        t->x_ref_m = q0->x_ref_m;
+        memcpy(t->source, q0->source, sizeof t->source);
+        memcpy(t->ship, q0->ship, sizeof t->ship);
+        t->lpp_m = q0->lpp_m;
+        t->beam_m = q0->beam_m;
+        t->draft_m = q0->draft_m;
+        t->gravity_m_s2 = q0->gravity_m_s2;
+        if (info) *info = jobs[0].info;
+        for (size_t id = 0; id < nd; id++)
+            for (size_t is = 0; is < ns; is++) {
+                const strip_job *j = &jobs[id * ns + is];
+                if (info && (id || is)) {
+                    info->n_points += j->info.n_points;
+                    info->n_regularised += j->info.n_regularised;
+                    info->n_near_irregular += j->info.n_near_irregular;
+                }
+                size_t a = fw_rao_table_index(j->t, 0, 0, 0, 0), b = fw_rao_table_index(t, id, is, 0, 0);
+                memcpy(&t->heave[b], &j->t->heave[a], nh * nw * sizeof *t->heave);
+                memcpy(&t->pitch[b], &j->t->pitch[a], nh * nw * sizeof *t->pitch);
+            }
+        *out = t;
+    }
+    for (size_t i = 0; i < nj; i++) fw_rao_table_free(jobs[i].t);
+    free(jobs);
+    return rc;
 }

@@ -72,4 +72,9 @@ void transit_case_warnings_json(const transit_case *c, cJSON *arr);
 int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const fw_policy_grid *g, double alpha,
                         fw_policy_cell *cells, fw_error *err);
 
+/* fw_strip_compute with the (speed, depth) pairs of the grid shared out over `threads` worker threads
+ * and merged into one table; the same numbers as one thread. */
+int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g, size_t threads, fw_rao_table **out,
+                               fw_strip_info *info, fw_error *err);
+
 #endif
