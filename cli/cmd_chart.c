@@ -206,7 +206,7 @@ static int chart_beta_hs(const char *in, double kc_max, chart **out)
     int rc = transit_case_load(in, &tc);
     if (rc) return rc;
     static const double speeds[] = {5.0, 7.5, 10.0, 12.5};
-    double tz[NTZ], y[NTZ], hs = tc.sea.hs;
+    double tz[NTZ], y[NTZ], hs = tc.sea.hs, ymax = 0.0;
     tz_grid(tz);
     fw_policy_cell cells[NTZ];
     char title[200];
@@ -218,12 +218,17 @@ static int chart_beta_hs(const char *in, double kc_max, chart **out)
     for (size_t k = 0; k < 4 && !bad && !rc; k++) {
         rc = policy_cells(&tc, speeds[k], &hs, 1, tz, NTZ, FW_POLICY_NO_SEARCH, cells);
         if (rc) break;
-        for (int i = 0; i < NTZ; i++) y[i] = cells[i].beta_over_hs;
+        for (int i = 0; i < NTZ; i++) {
+            y[i] = cells[i].beta_over_hs;
+            if (isfinite(y[i])) ymax = fmax(ymax, y[i]);
+        }
         char lab[40];
         snprintf(lab, sizeof lab, "%.1f kn", speeds[k]);
         bad = chart_add_line(c, lab, tz, y, NTZ) < 0;
     }
     bad = bad || chart_add_hline(c, "USACE 1.2 Hs", 1.2) < 0;
+    /* keep the USACE line inside the frame, not on its top edge */
+    bad = bad || chart_axis_range(c, CHART_Y, 0.0, ceil(11.0 * fmax(ymax, 1.2)) / 10.0) < 0;
     chart_legend(c, CHART_LEGEND_TOP_LEFT);
     transit_case_free(&tc);
     if (rc || bad) { chart_free(c); if (!rc) { cli_error("out of memory"); rc = EXIT_COMPUTE; } return rc; }

@@ -339,7 +339,15 @@ static int strip_error(const char *file, const fw_error *err)
     return cli_core_error(file, "rao", err);
 }
 
+static fw_strip_factory *strip_factory_at(const transit_case *c, double speed_m_s, fw_error *err);
+
 fw_strip_factory *transit_case_strip_factory(const transit_case *c, fw_error *err)
+{
+    return strip_factory_at(c, c->tc.speed_m_s, err);
+}
+
+/* The factory at one speed (a chart that sweeps speeds asks for each). */
+static fw_strip_factory *strip_factory_at(const transit_case *c, double speed_m_s, fw_error *err)
 {
     if (!c->is_strip) {
         fw_error_set(err, FW_EINVAL, "rao", "the case's transfer-function source is not strip");
@@ -357,7 +365,7 @@ fw_strip_factory *transit_case_strip_factory(const transit_case *c, fw_error *er
     for (size_t i = 0; i < nr; i++) d[nd++] = policy_ratios[i] * c->tc.ship.draft_m;
     d[nd++] = INFINITY;
     nd = cli_sort_uniq(d, nd);
-    double sp = c->tc.speed_m_s;
+    double sp = speed_m_s;
     fw_strip_grid g = {&sp, 1, c->strip_heading, c->strip_n_heading, c->strip_omega, c->strip_n_omega, d, nd};
     fw_strip_factory *f = fw_strip_factory_new(&c->strip_ship, &g, 0, err);
     free(d);
@@ -551,7 +559,7 @@ int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const 
 {
     if (c->is_strip) {
         /* draft-dependent transfer functions: one strip table per node draft (fw_rao_factory_strip) */
-        fw_strip_factory *sf = transit_case_strip_factory(c, err);
+        fw_strip_factory *sf = c->is_strip ? strip_factory_at(c, tc->speed_m_s, err) : NULL;
         if (!sf) return err->code ? err->code : FW_ENOMEM;
         int rc = fw_policy_compute(tc, fw_rao_factory_strip, sf, g, alpha, c->grid.omega, c->grid.n, cells, err);
         fw_strip_factory_free(sf);
