@@ -518,7 +518,8 @@ static int case_has_table(const cJSON *results, int source)
     const cJSON *c = key ? cJSON_GetObjectItemCaseSensitive(results, key) : NULL;
     const cJSON *r = cJSON_GetObjectItemCaseSensitive(c, "rao");
     const cJSON *s = cJSON_GetObjectItemCaseSensitive(r, "source");
-    return cJSON_IsString(s) && strcmp(s->valuestring, "closed-form") != 0;
+    /* strip theory is computed at any speed (a table per swept speed); a stored table has its own speeds only */
+    return cJSON_IsString(s) && strcmp(s->valuestring, "closed-form") != 0 && strcmp(s->valuestring, "strip") != 0;
 }
 
 /* Substitute the placeholders {{NAME}} of the template. */
@@ -779,12 +780,12 @@ int cmd_report(int argc, char **argv)
             const char *name = c->name ? c->name : c->kind;
             if (!src) continue;
             if (!strcmp(c->kind, "beta-hs") && c->source < SRC_N && case_has_table(results, c->source)) {
-                /* fairway chart beta-hs sweeps the speeds 5..12.5 kn; a table (or strip) case holds its own speed only */
+                /* fairway chart beta-hs sweeps the speeds 5..12.5 kn; a stored table holds its own speeds only */
                 cJSON *e = cJSON_CreateObject();
                 cJSON_AddStringToObject(e, "kind", c->kind);
                 cJSON_AddStringToObject(e, "name", name);
                 cJSON_AddStringToObject(e, "section", c->section);
-                cJSON_AddStringToObject(e, "skipped", "the chart sweeps the speeds 5-12.5 kn, which the case's transfer-function table (strip: its own speed) does not cover");
+                cJSON_AddStringToObject(e, "skipped", "the chart sweeps the speeds 5-12.5 kn, which the case's transfer-function table may not cover");
                 cJSON_AddItemToArray(cl, e);
                 continue;
             }
