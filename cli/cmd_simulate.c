@@ -56,6 +56,7 @@ typedef struct sim_case {
     fw_tide_targets targets;
     transit_case rao;          /* only its RAO source (transit_case_parse_rao) */
     fw_rao_source *rao_src;    /* a table source, made once and shared (fw_rao_factory_shared) */
+    fw_rao_source *strip_src;  /* strip: the table behind rao_src (a depth view of it) */
     fw_climate *climate;
     fw_climate_info cinfo;
     fw_climate_mode mode;
@@ -73,6 +74,7 @@ static void sim_case_free(sim_case *c)
     if (!c) return;
     fw_climate_free(c->climate);
     fw_rao_source_free(c->rao_src);
+    fw_rao_source_free(c->strip_src);
     transit_case_free(&c->rao);
     csv_free(&c->lv);
     free(c);
@@ -395,50 +397,6 @@ done:
  * water depths on h/T nodes that bracket every depth the bed levels and the tide can give, at the
  * design draft. Lighter drafts (partial loading) use the design draft's transfer functions
  * (interpolated at their own h/T): an approximation stated in docs/simulation.md. */
-/* The strip table's depths start at 1.01 T: a shallower depth (the tide below the bed options' reach)
- * leaves no clearance after squat, so the transit fails on clearance, not on its transfer functions.
- * This view evaluates such depths at the table's shallowest node instead of refusing them. */
-typedef struct clamp_ctx {
-    fw_rao_source *inner;
-    double dmin;
-} clamp_ctx;
-
-static int clamp_eval(const void *ctx, const fw_rao_query *q, const double *omega, size_t n, fw_complex *heave,
-                      fw_complex *pitch, size_t *n_outside, fw_error *err)
-{
-    const clamp_ctx *k = ctx;
-    fw_rao_query q2 = *q;
-    if (q2.depth_m < k->dmin) q2.depth_m = k->dmin;
-    return k->inner->eval(k->inner->ctx, &q2, omega, n, heave, pitch, n_outside, err);
-}
-
-static void clamp_free(void *ctx)
-{
-    clamp_ctx *k = ctx;
-    if (k) fw_rao_source_free(k->inner);
-    free(k);
-}
-
-static fw_rao_source *clamp_source(fw_rao_source *inner, double dmin, fw_error *err)
-{
-    clamp_ctx *k = malloc(sizeof *k);
-    fw_rao_source *s = malloc(sizeof *s);
-    if (!k || !s) {
-        free(k);
-        free(s);
-        fw_rao_source_free(inner);
-        fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
-        return NULL;
-    }
-    k->inner = inner;
-    k->dmin = dmin;
-    *s = *inner;
-    s->ctx = k;
-    s->eval = clamp_eval;
-    s->ctx_free = clamp_free;
-    return s;
-}
-
 static int sim_strip_table(sim_case *c, size_t threads)
 {
     double sp[SIM_MAX_GRID + 1];
@@ -487,9 +445,11 @@ static int sim_strip_table(sim_case *c, size_t threads)
     fw_error err = {0};
     fw_rao_table *t = NULL;
     if (transit_case_strip_compute(&ship, &g, threads, &t, &info, &err) != FW_OK) return cli_core_error(c->file, "rao", &err);
-    fw_rao_source *ts = fw_rao_source_from_table(t, &err);
+    /* the table's depths start at 1.01 T: a shallower depth (the tide below the bed options' reach) leaves
+     * no clearance after squat, so the transit fails on clearance; such depths read the 1.01 T node */
+    c->strip_src = fw_rao_source_from_table(t, &err);
     fw_rao_table_free(t);
-    c->rao_src = ts ? clamp_source(ts, dep[0], &err) : NULL;
+    c->rao_src = c->strip_src ? fw_rao_depth_view(c->strip_src, 1.0, dep[0], &err) : NULL;
     if (!c->rao_src) return cli_core_error(c->file, "rao", &err);
     c->rao.rao_kind = TC_RAO_TABLE;
     if (info.n_regularised)

@@ -341,22 +341,6 @@ void fwb_rao_source_free(fw_rao_source *src)
     fw_rao_source_free(src);
 }
 
-/* The table's transfer functions belong to its (design) draft T0; a transit at draft T reads them at the
- * same depth/draft ratio: depth h * T0 / T (docs/report.md). A wrapper source scaling the query's depth. */
-typedef struct scaled_src {
-    const fw_rao_source *inner;
-    double scale;
-} scaled_src;
-
-static int scaled_eval(const void *ctx, const fw_rao_query *q, const double *omega, size_t n, fw_complex *heave,
-                       fw_complex *pitch, size_t *n_outside, fw_error *err)
-{
-    const scaled_src *s = ctx;
-    fw_rao_query r = *q;
-    r.depth_m = q->depth_m * s->scale;
-    return s->inner->eval(s->inner->ctx, &r, omega, n, heave, pitch, n_outside, err);
-}
-
 /* As fwb_transit_channel, with the transfer functions of a table source (fwb_rao_table_source) instead of
  * the closed form. table_draft_m: the draft T0 the table was computed for; the table is read at depth
  * h T0 / T (the same h/T); 0 or the ship's draft: at depth h (exactly what a case with that table does). */
@@ -444,18 +428,17 @@ static int transit_channel(const double *in, int nin, const double *seg, int nse
 
     if ((rc = fw_grid_uniform(lo, hi, nn, w, err)) != FW_OK) goto done;
     const fw_rao_source *use = NULL;
-    scaled_src sc;
-    fw_rao_source scaled;
     if (table_src) {
         use = table_src;
         if (table_draft_m > 0.0 && table_draft_m != ship.draft_m) {
-            sc.inner = table_src;
-            sc.scale = table_draft_m / ship.draft_m;
-            scaled = *table_src;
-            scaled.ctx = &sc;
-            scaled.eval = scaled_eval;
-            scaled.ctx_free = NULL;
-            use = &scaled;
+            /* the table's transfer functions belong to its (design) draft T0; a transit at draft T reads them
+             * at the same depth/draft ratio: depth h T0 / T (docs/report.md) */
+            src = fw_rao_depth_view(table_src, table_draft_m / ship.draft_m, 0.0, err);
+            if (!src) {
+                rc = err && err->code ? err->code : FW_ENOMEM;
+                goto done;
+            }
+            use = src;
         }
     } else {
         fw_closed_form_ship cs = {ship.lpp_m, ship.beam_m, ship.draft_m, ship.block_coefficient, 0.0};

@@ -76,6 +76,57 @@ static fw_complex rule(fw_complex a, fw_complex b, double w)
 /* ------------------------------------------------------------------ */
 /* VERES                                                               */
 
+/* fw_rao_depth_view: the view at depth d equals the inner source at max(scale d, depth_min) (reference:
+ * the inner source evaluated directly at that depth), deep water stays deep, bad arguments are named. */
+START_TEST(depth_view_maps_depth)
+{
+    fw_error err = {0};
+    fw_rao_table *t = fw_rao_table_new(1, 1, 2, 2, &err);
+    ck_assert_ptr_nonnull(t);
+    t->speed_m_s[0] = 0.0;
+    t->heading_rad[0] = 3.141592653589793;
+    t->omega_rad_s[0] = 0.5;
+    t->omega_rad_s[1] = 1.0;
+    t->depth_m[0] = 10.0;
+    t->depth_m[1] = 20.0;
+    for (size_t id = 0; id < 2; id++)
+        for (size_t iw = 0; iw < 2; iw++) {
+            size_t k = fw_rao_table_index(t, id, 0, 0, iw);
+            t->heave[k].re = 1.0 + id + 0.1 * iw; /* different at each node */
+            t->pitch[k].im = 0.01 * (1.0 + id);
+        }
+    fw_rao_source *in = fw_rao_source_from_table(t, &err);
+    ck_assert_ptr_nonnull(in);
+    fw_rao_source *v = fw_rao_depth_view(in, 0.5, 12.0, &err);
+    ck_assert_ptr_nonnull(v);
+    double w[2] = {0.5, 1.0};
+    fw_complex a[2], b[2], pa[2], pb[2];
+    /* 36 m -> 18 m */
+    fw_rao_query q = {0.0, 3.141592653589793, 36.0}, r = q;
+    r.depth_m = 18.0;
+    ck_assert_int_eq(v->eval(v->ctx, &q, w, 2, a, pa, NULL, &err), FW_OK);
+    ck_assert_int_eq(in->eval(in->ctx, &r, w, 2, b, pb, NULL, &err), FW_OK);
+    for (int i = 0; i < 2; i++) ck_assert(a[i].re == b[i].re && a[i].im == b[i].im && pa[i].im == pb[i].im);
+    /* 16 m -> 8 m, below depth_min: read at 12 m */
+    q.depth_m = 16.0;
+    r.depth_m = 12.0;
+    ck_assert_int_eq(v->eval(v->ctx, &q, w, 2, a, NULL, NULL, &err), FW_OK);
+    ck_assert_int_eq(in->eval(in->ctx, &r, w, 2, b, NULL, NULL, &err), FW_OK);
+    for (int i = 0; i < 2; i++) ck_assert(a[i].re == b[i].re && a[i].im == b[i].im);
+    /* deep water stays deep: outside this table's depth range, so refused by the inner source */
+    q.depth_m = INFINITY;
+    ck_assert_int_eq(v->eval(v->ctx, &q, w, 2, a, NULL, NULL, &err), FW_EDOMAIN);
+    ck_assert_str_eq(err.field, "depth_m");
+    ck_assert_ptr_null(fw_rao_depth_view(in, 0.0, 0.0, &err));
+    ck_assert_str_eq(err.field, "scale");
+    ck_assert_ptr_null(fw_rao_depth_view(in, 1.0, -1.0, &err));
+    ck_assert_str_eq(err.field, "depth_min_m");
+    fw_rao_source_free(v);
+    fw_rao_source_free(in);
+    fw_rao_table_free(t);
+}
+END_TEST
+
 START_TEST(veres_import)
 {
     fw_rao_table *t = load("rao/s175_veres.re1", fw_rao_table_parse_re1);
@@ -730,6 +781,7 @@ Suite *rao_table_suite(void)
     tcase_add_test(tc, veres_vs_pdstrip);
     tcase_add_test(tc, malformed_fixtures);
     tcase_add_test(tc, truncated_anywhere);
+    tcase_add_test(tc, depth_view_maps_depth);
     suite_add_tcase(s, tc);
     return s;
 }

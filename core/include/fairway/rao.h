@@ -66,6 +66,14 @@ void fw_rao_source_free(fw_rao_source *src);
 int fw_rao_vertical(const fw_rao_source *src, const fw_rao_query *q, double x_m, const double *omega,
                     size_t n, fw_complex *hz, size_t *n_outside, fw_error *err);
 
+/* A view of `inner` that evaluates it at the depth max(scale * d, depth_min) for a query at depth d
+ * (INFINITY stays INFINITY): scale = T0 / T reads a table made for draft T0 at the same h/T for a
+ * ship at draft T; depth_min lets depths below a table's shallowest node (where a transit has no
+ * clearance anyway) use that node. scale > 0, depth_min >= 0 (FW_EINVAL naming "scale" or
+ * "depth_min_m"). The view does not own `inner`, which must outlive it; free the view with
+ * fw_rao_source_free(). NULL on failure. */
+fw_rao_source *fw_rao_depth_view(const fw_rao_source *inner, double scale, double depth_min_m, fw_error *err);
+
 #ifdef __cplusplus
 }
 #endif
