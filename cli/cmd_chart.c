@@ -263,8 +263,16 @@ static int chart_depth_ratio(const char *in, double kc_max, chart **out)
             snprintf(lab, sizeof lab, "Hs = %.1f m", hs[k]);
             bad = chart_add_line(c, lab, tz, y, NTZ) < 0;
         }
-        bad = bad || chart_add_hline(c, "PIANC 1.3 (waves < 1 m)", 1.3) < 0;
-        bad = bad || chart_add_hline(c, "PIANC 1.5 (higher waves)", 1.5) < 0;
+        /* the PIANC ratios in black (the six Hs lines use the palette's colours), thin and thick dashes,
+         * both inside the frame */
+        int h13 = bad ? -1 : chart_add_hline(c, "PIANC 1.3 (waves < 1 m)", 1.3);
+        int h15 = h13 < 0 ? -1 : chart_add_hline(c, "PIANC 1.5 (higher waves)", 1.5);
+        bad = bad || h15 < 0 || chart_series_style(c, h13, 6, 1, 1.2) < 0 || chart_series_style(c, h15, 6, 1, 2.4) < 0;
+        double ymax = 1.5;
+        for (size_t k = 0; k < 6 * NTZ; k++)
+            if (isfinite(cells[k].required_depth_ratio)) ymax = fmax(ymax, cells[k].required_depth_ratio);
+        /* headroom above the data and the 1.5 line for the legend (top left) */
+        bad = bad || chart_axis_range(c, CHART_Y, 1.0, ceil(20.0 * (ymax + 0.45)) / 20.0) < 0;
         chart_legend(c, CHART_LEGEND_TOP_LEFT);
         int missing = 0;
         for (size_t k = 0; k < 6 * NTZ; k++) missing |= !isfinite(cells[k].required_depth_ratio);
