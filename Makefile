@@ -123,10 +123,10 @@ check-cli: $(BIN) $(BUILD)/jsoncmp
 $(BUILD)/jsoncmp: tests/cli/jsoncmp.c | $(BUILD)
 	$(CC) $(PKG_CJSON) $(ALL_CFLAGS) -o $@ $< -lcjson -lm
 
-## check-chart: chart renderers (exact SVG, decoded PNG)
-check-chart:
+## check-chart: chart renderers (exact SVG, decoded PNG) and every `fairway chart` kind as PNG holding data
+check-chart: $(BIN)
 	@echo "== chart tests =="
-	sh tests/chart/run.sh $(BUILD)
+	FAIRWAY=$(abspath $(BIN)) sh tests/chart/run.sh $(BUILD)
 
 ## wasm: the core and bindings as a single-file WebAssembly module (build/wasm/fairway.js)
 wasm:

@@ -2,6 +2,8 @@
 # Chart tests: builds tests/chart/test_chart.c with the chart sources of cli/
 # (no core, no cJSON) and runs it against the golden files in this folder.
 # usage: run.sh [BUILD_DIR] [--update]    (--update rewrites golden_line.svg)
+# With FAIRWAY set (the CLI binary), also draws every chart kind of `fairway chart` as PNG from the
+# fixtures and checks that each plot holds data (test_chart --cli-pngs).
 # CC and CFLAGS are taken from the environment (default cc, -O2 -g).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,3 +19,21 @@ ${CC:-cc} -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissi
     "$cli/chart.c" "$cli/chart_svg.c" "$cli/chart_png.c" "$cli/raster.c" "$cli/font.c" \
     $(pkg-config --libs libpng) -lm
 "$build/chart-test/test_chart" "$here" "$scratch" ${2:-}
+if [ -n "${FAIRWAY:-}" ]; then
+    mkdir -p "$scratch/cli"
+    fix="$here/../../fixtures"
+    t="$fix/cases/campha_bulk65k.json"
+    r="$fix/campha/results"
+    "$FAIRWAY" chart spectrum "$t" -o "$scratch/cli/spectrum.png" 2>/dev/null
+    "$FAIRWAY" chart response "$t" -o "$scratch/cli/response.png" 2>/dev/null
+    "$FAIRWAY" chart ptouch "$t" -o "$scratch/cli/ptouch.png" 2>/dev/null
+    "$FAIRWAY" chart beta-hs "$t" -o "$scratch/cli/beta-hs.png" 2>/dev/null
+    "$FAIRWAY" chart depth-ratio "$t" -o "$scratch/cli/depth-ratio.png" 2>/dev/null
+    "$FAIRWAY" chart policy "$fix/cases/campha_policy.json" -o "$scratch/cli/policy.png" 2>/dev/null
+    for k in sim-waiting sim-opcost sim-cost sim-tide; do "$FAIRWAY" chart $k "$r/optimize.json" -o "$scratch/cli/$k.png"; done
+    "$FAIRWAY" chart sim-cost "$r/optimize.json" --npv -o "$scratch/cli/sim-npv.png"
+    "$FAIRWAY" chart sim-convergence "$r/simulate.json" -o "$scratch/cli/sim-convergence.png" --scale 2
+    "$FAIRWAY" chart guideline-width "$fix/guidelines/barbers_point.json" -o "$scratch/cli/gw.png"
+    "$FAIRWAY" chart guideline-depth "$fix/guidelines/mombasa_outer.json" -o "$scratch/cli/gd.png"
+    "$build/chart-test/test_chart" --cli-pngs "$scratch"/cli/*.png
+fi

@@ -262,9 +262,41 @@ static void test_format_font(void)
     CHECK(fabs(font_text_width("00", 14) - 16.0) < 1e-12, "digit advance");
 }
 
+/* Charts drawn by `fairway chart` (run.sh): the plot holds data. Series are drawn in the palette's
+ * saturated colours, while frame, grid, ticks and text are grey or black; the legend's swatches are
+ * short (about 24 x 2 px per entry at scale 1). So a chart with data has far more saturated pixels
+ * than its legend could give: at least 1000 per unit of scale squared (one line across a 720 px
+ * plot gives about 1300). A chart whose series were all lost (NaN, clipped away, empty) fails. */
+static int saturated(const unsigned char *q)
+{
+    int mx = q[0] > q[1] ? (q[0] > q[2] ? q[0] : q[2]) : (q[1] > q[2] ? q[1] : q[2]);
+    int mn = q[0] < q[1] ? (q[0] < q[2] ? q[0] : q[2]) : (q[1] < q[2] ? q[1] : q[2]);
+    return mx - mn > 60;
+}
+
+static void test_cli_pngs(int n, char **files)
+{
+    for (int i = 0; i < n; i++) {
+        image im;
+        if (read_png(files[i], &im) != 0) { CHECK(0, "decode %s", files[i]); continue; }
+        double scale = im.w / 720.0; /* fairway chart's default width 720 px */
+        size_t count = 0;
+        for (size_t k = 0; k < (size_t)im.w * im.h; k++) count += saturated(im.px + 3 * k);
+        CHECK(count >= 1000.0 * scale * scale, "%s: only %zu saturated pixels: no data drawn?", files[i], count);
+        printf("  %s: %dx%d, %zu data-coloured pixels\n", files[i], im.w, im.h, count);
+        free(im.px);
+    }
+}
+
 int main(int argc, char **argv)
 {
-    if (argc < 3) { fprintf(stderr, "usage: test_chart GOLDEN_DIR SCRATCH_DIR [--update]\n"); return 2; }
+    if (argc >= 2 && !strcmp(argv[1], "--cli-pngs")) {
+        test_cli_pngs(argc - 2, argv + 2);
+        if (failures) { fprintf(stderr, "chart: %d failure(s)\n", failures); return 1; }
+        printf("chart: the CLI's PNG charts hold data\n");
+        return 0;
+    }
+    if (argc < 3) { fprintf(stderr, "usage: test_chart GOLDEN_DIR SCRATCH_DIR [--update] | --cli-pngs FILE.png...\n"); return 2; }
     int update = argc > 3 && !strcmp(argv[3], "--update");
     test_format_font();
     test_svg(argv[1], update);
