@@ -74,6 +74,19 @@ static fw_complex from_c(cplx z)
     return r;
 }
 
+/* P_n(t) by the three-term recurrence, and P_n'(t). */
+static double legendre(int n, double t, double *dp)
+{
+    double p0 = 1.0, p1 = t;
+    for (int k = 2; k <= n; k++) {
+        double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+    }
+    *dp = n * (t * p1 - p0) / (t * t - 1.0);
+    return p1;
+}
+
 /* Gauss-Legendre nodes/weights on [-1, 1] by Newton on P_n. */
 static void gauss_legendre(int n, double *x, double *w)
 {
@@ -81,26 +94,11 @@ static void gauss_legendre(int n, double *x, double *w)
         double t = cos(S2D_PI * (i + 0.75) / (n + 0.5));
         double dp = 1.0;
         for (int it = 0; it < 100; it++) {
-            double p0 = 1.0, p1 = t;
-            for (int k = 2; k <= n; k++) {
-                double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = n * (t * p1 - p0) / (t * t - 1.0);
-            double dt = p1 / dp;
+            double dt = legendre(n, t, &dp) / dp;
             t -= dt;
             if (fabs(dt) < 1e-16) break;
         }
-        {
-            double p0 = 1.0, p1 = t;
-            for (int k = 2; k <= n; k++) {
-                double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = n * (t * p1 - p0) / (t * t - 1.0);
-        }
+        legendre(n, t, &dp); /* the derivative at the converged node, for the weight */
         x[i] = -t;
         x[n - 1 - i] = t;
         w[i] = w[n - 1 - i] = 2.0 / ((1.0 - t * t) * dp * dp);
