@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tool_util.h"
 #include "fairway/rao.h"
 #include "fairway/rao_closed.h"
 #include "fairway/rao_table.h"
@@ -40,50 +41,17 @@
 static const double OMEGA_TF[] = {0.20, 0.30, 0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.80, 1.00, 1.20};
 #define N_TF (sizeof OMEGA_TF / sizeof OMEGA_TF[0])
 
-static void die(const char *what, const fw_error *e)
-{
-    fprintf(stderr, "compare_rao: %s: %s%s%s\n", what, e->field[0] ? e->field : "", e->field[0] ? ": " : "",
-            e->message);
-    exit(1);
-}
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        fprintf(stderr, "compare_rao: cannot open %s\n", path);
-        exit(1);
-    }
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
-    for (;;) {
-        if (!buf) {
-            fprintf(stderr, "compare_rao: out of memory\n");
-            exit(1);
-        }
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap) break;
-        cap *= 2;
-        buf = realloc(buf, cap);
-    }
-    fclose(f);
-    *len = n;
-    return buf;
-}
 
-typedef int (*parse_fn)(const char *, size_t, fw_rao_table **, fw_error *);
 
-static fw_rao_table *load(const char *dir, const char *name, parse_fn parse)
+
+static void die(const char *what, const fw_error *e) { tool_die("compare_rao", what, e); }
+
+static fw_rao_table *load(const char *dir, const char *name, tool_parse_fn parse)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    size_t len;
-    char *text = slurp(path, &len);
-    fw_rao_table *t = NULL;
-    fw_error e = {0};
-    if (parse(text, len, &t, &e)) die(path, &e);
-    free(text);
-    return t;
+    return tool_load_table("compare_rao", path, parse);
 }
 
 static double wave_number(double omega, double depth)

@@ -31,6 +31,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "tool_util.h"
 #include "../cli/chart.h"
 
 #include "fairway/hull.h"
@@ -50,42 +51,13 @@
 #define LCG (84.95 - 87.5)
 #define BAND 0.15
 
-static void die(const char *what, const fw_error *e)
-{
-    fprintf(stderr, "compare_strip: %s: %s%s%s\n", what, e->field[0] ? e->field : "", e->field[0] ? ": " : "", e->message);
-    exit(1);
-}
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) { fprintf(stderr, "compare_strip: cannot open %s\n", path); exit(1); }
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
-    for (;;) {
-        if (!buf) exit(1);
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap) break;
-        cap *= 2;
-        buf = realloc(buf, cap);
-    }
-    fclose(f);
-    *len = n;
-    return buf;
-}
 
-typedef int (*parse_fn)(const char *, size_t, fw_rao_table **, fw_error *);
 
-static fw_rao_table *load(const char *path, parse_fn parse)
-{
-    size_t len;
-    char *text = slurp(path, &len);
-    fw_rao_table *t = NULL;
-    fw_error e = {0};
-    if (parse(text, len, &t, &e)) die(path, &e);
-    free(text);
-    return t;
-}
+
+static void die(const char *what, const fw_error *e) { tool_die("compare_strip", what, e); }
+
+static fw_rao_table *load(const char *path, tool_parse_fn parse) { return tool_load_table("compare_strip", path, parse); }
 
 static double now(void)
 {
@@ -453,7 +425,7 @@ int main(int argc, char **argv)
     }
     size_t nst = pos[0] ? (size_t)atol(pos[0]) : 41, npan = pos[1] ? (size_t)atol(pos[1]) : 0;
     size_t len;
-    char *text = slurp("fixtures/hull/s175_offsets.csv", &len);
+    char *text = tool_slurp("compare_strip", "fixtures/hull/s175_offsets.csv", &len);
     fw_error e = {0};
     fw_hull *h0 = fw_hull_from_csv(text, len, LPP, &e);
     free(text);
