@@ -23,7 +23,7 @@ WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prot
 CSTD     := -std=c11
 comma    := ,
 SANFLAGS := $(if $(SAN),-fsanitize=address$(comma)undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-CPPFLAGS += -Icore/include -D_POSIX_C_SOURCE=200809L
+CPPFLAGS += -Icore/include -Icore -D_POSIX_C_SOURCE=200809L
 CFLAGS   ?= $(OPT) -g
 ALL_CFLAGS = $(CSTD) $(WARN) $(WERROR) $(CFLAGS) $(SANFLAGS)
 LDLIBS_CORE := $(if $(filter fftw,$(FFT)),-lfftw3) -lm
@@ -36,15 +36,16 @@ ifeq ($(FFT),fftw)
 CPPFLAGS += -DFW_FFT_FFTW=1
 endif
 
-CORE_SRC := $(filter-out core/fft_fftw.c $(EXCLUDE),$(wildcard core/*.c)) $(if $(filter fftw,$(FFT)),core/fft_fftw.c)
+CORE_SRC := $(filter-out core/base/fft_fftw.c $(EXCLUDE),$(wildcard core/*/*.c)) $(if $(filter fftw,$(FFT)),core/base/fft_fftw.c)
 CORE_OBJ := $(CORE_SRC:%.c=$(BUILD)/%.o)
-CLI_SRC  := $(filter-out $(EXCLUDE),$(wildcard cli/*.c))
+CLI_SRC  := $(filter-out $(EXCLUDE),$(wildcard cli/*.c cli/*/*.c))
 CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(filter-out $(EXCLUDE),$(wildcard tests/unit/test_*.c))
 TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o) $(BUILD)/tests/unit/main.o
 BENCH_SRC := $(wildcard bench/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/%)
-HEADERS  := $(wildcard core/include/*.h core/include/fairway/*.h core/*.h)
+HEADERS  := $(wildcard core/include/*.h core/include/fairway/*.h core/*/*.h)
+CLI_HEADERS := $(wildcard cli/*.h cli/*/*.h)
 
 # The report's page sources, embedded into the CLI as C byte arrays (tools/embed.sh).
 WEB_SRC  := web/index.html web/report.css web/report.js wasm/api.js
@@ -73,9 +74,9 @@ $(BUILD)/%.o: %.c $(HEADERS) | $(BUILD)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(ALL_CFLAGS) -c $< -o $@
 
-$(BUILD)/cli/%.o: cli/%.c $(HEADERS) $(wildcard cli/*.h) | $(BUILD)
+$(BUILD)/cli/%.o: cli/%.c $(HEADERS) $(CLI_HEADERS) | $(BUILD)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(PKG_CJSON) $(shell pkg-config --cflags libpng) $(ALL_CFLAGS) -c $< -o $@
+	$(CC) $(CPPFLAGS) -Icli $(PKG_CJSON) $(shell pkg-config --cflags libpng) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD):
 	@mkdir -p $@
@@ -88,7 +89,7 @@ $(BUILD)/gen/web_assets.c: $(WEB_SRC) tools/embed.sh | $(BUILD)
 	@mkdir -p $(dir $@)
 	sh tools/embed.sh $(WEB_SRC) > $@.tmp && mv $@.tmp $@
 
-$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/web_assets.h
+$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/cmd/web_assets.h
 	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -c $< -o $@
 
 $(BIN): $(CLI_OBJ) $(WEB_OBJ) $(LIB)
@@ -105,7 +106,7 @@ FORCE:
 
 $(BUILD)/tests/unit/%.o: tests/unit/%.c $(HEADERS) $(wildcard tests/unit/*.h) $(BUILD)/tests/unit/suites.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Icore -I$(BUILD)/tests/unit -Itests/unit $(PKG_CHECK_CFLAGS) $(ALL_CFLAGS) -c $< -o $@
+	$(CC) $(CPPFLAGS) -I$(BUILD)/tests/unit -Itests/unit -Ifixtures $(PKG_CHECK_CFLAGS) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/test_core: $(TEST_OBJ) $(LIB)
 	$(CC) $(ALL_CFLAGS) -o $@ $(TEST_OBJ) $(LIB) $(PKG_CHECK_LIBS) $(LDLIBS_CORE)
@@ -146,6 +147,14 @@ check-browser: wasm $(BIN)
 
 .PHONY: wasm check-wasm check-browser
 
+## check-layers: the layer rule of docs/architecture.md (tools/layers.txt) on every #include, and its own tests
+check-layers:
+	@echo "== layer rule =="
+	sh tests/layers/run.sh
+	sh tools/check_layers.sh
+
+.PHONY: check-layers
+
 ## check-clang: compile the core with clang, warnings as errors
 check-clang:
 	@echo "== core with clang =="
@@ -168,7 +177,7 @@ test: deps
 	@echo "make test: all passed"
 
 $(BUILD)/bench_%: bench/bench_%.c $(LIB) $(HEADERS) $(wildcard bench/*.h)
-	$(CC) $(CPPFLAGS) -Icore $(ALL_CFLAGS) -o $@ $< $(LIB) $(LDLIBS_CORE)
+	$(CC) $(CPPFLAGS) $(ALL_CFLAGS) -o $@ $< $(LIB) $(LDLIBS_CORE)
 
 ## bench: benchmarks (FFT back ends, spectrum, single-transit risk, Cam Pha optimize grid); prints figures
 bench: deps
@@ -209,6 +218,6 @@ clean:
 # (fixtures/rao), printed as Markdown for docs/strip_theory.md. Run from the repo root:
 #   make BUILD=build/fftw build/fftw/compare_strip && build/fftw/compare_strip [--charts docs/img] [N_STATIONS [N_PANELS]]
 # (--charts DIR also writes the PNG charts of docs/strip_theory.md section 6, via the CLI's chart module).
-COMPARE_STRIP_CHART_OBJ := $(addprefix $(BUILD)/cli/,chart.o chart_png.o raster.o font.o)
-$(BUILD)/compare_strip: tools/compare_strip.c $(COMPARE_STRIP_CHART_OBJ) $(LIB) $(HEADERS) cli/chart.h
-	$(CC) $(CPPFLAGS) $(ALL_CFLAGS) -o $@ $< $(COMPARE_STRIP_CHART_OBJ) $(LIB) -lpng16 $(LDLIBS_CORE)
+COMPARE_STRIP_CHART_OBJ := $(addprefix $(BUILD)/cli/chart/,chart.o chart_png.o raster.o font.o)
+$(BUILD)/compare_strip: tools/compare_strip.c $(COMPARE_STRIP_CHART_OBJ) $(LIB) $(HEADERS) cli/chart/chart.h
+	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -o $@ $< $(COMPARE_STRIP_CHART_OBJ) $(LIB) -lpng16 $(LDLIBS_CORE)

@@ -27,7 +27,7 @@
 #include <time.h>
 
 #include "fairway/fft.h"
-#include "fft_internal.h"
+#include "base/fft_internal.h"
 
 #include "bench_util.h"
 

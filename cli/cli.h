@@ -1,78 +1,28 @@
-/* Shared helpers of the fairway CLI: diagnostics, input files, JSON fields, atomic output. */
+/* Every command of the fairway CLI (cli/cmd/, one file each; docs/architecture.md).
+ * argv[0] is the command name; each returns an exit status (EXIT_OK, EXIT_COMPUTE, EXIT_USAGE). */
 #ifndef FAIRWAY_CLI_H
 #define FAIRWAY_CLI_H
 
-#include <stddef.h>
-#include <stdio.h>
+#include "util.h"
 
-#include <cJSON.h>
-
-#include "fairway.h"
-
-/* Exit statuses (DESIGN.md). */
-#define EXIT_OK 0
-#define EXIT_COMPUTE 1
-#define EXIT_USAGE 2
-
-/* Print "fairway: MESSAGE" on stderr (one line). */
-void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-void cli_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-
-/* Read a whole file; NULL and an error message on failure. */
-char *cli_read_file(const char *path, size_t *len);
-
-/* The extension of the file name in path, with its dot (".png"), or "" (a dot in a folder name does not count). */
-const char *cli_path_ext(const char *path);
-
-/* Sort v ascending and drop exact repeats in place; returns the new count. */
-size_t cli_sort_uniq(double *v, size_t n);
-
-/* Parse a JSON case file. On error prints "fairway: PATH: ..." and returns NULL. */
-cJSON *cli_load_json(const char *path);
-
-/* Field access with named errors. `where` is the dotted path of obj ("" for the
- * top level). Each returns 0 on success, or prints an error naming
- * PATH: where.key and returns EXIT_USAGE. `present` (may be NULL) tells
- * whether an optional field was there. */
-int cli_get_number(const char *file, const cJSON *obj, const char *where, const char *key,
-                   int required, double *out, int *present);
-int cli_get_string(const char *file, const cJSON *obj, const char *where, const char *key,
-                   int required, const char **out);
-int cli_get_object(const char *file, const cJSON *obj, const char *where, const char *key,
-                   int required, const cJSON **out);
-int cli_get_count(const char *file, const cJSON *obj, const char *where, const char *key,
-                  int required, size_t min, size_t max, size_t *out, int *present);
-/* Reject keys of obj not in the NULL-terminated list, and duplicate keys. */
-int cli_check_keys(const char *file, const cJSON *obj, const char *where, const char *const *allowed);
-
-/* Report a core error for input file `file`: names err->field under `where`. */
-int cli_core_error(const char *file, const char *where, const fw_error *err);
-
-/* Add a number array to a JSON object; returns NULL on non-finite values. */
-cJSON *cli_add_array(cJSON *obj, const char *key, const double *v, size_t n);
-/* Add a number, refusing NaN and infinity (prints an error naming key, returns 1). */
-int cli_add_number(cJSON *obj, const char *key, double v);
-
-/* Write text to `path` atomically (temporary file + rename), or to stdout if
- * path is NULL or "-". Returns 0, or prints an error and returns EXIT_COMPUTE. */
-int cli_write_output(const char *path, const char *text);
-
-/* Give a file made by mkstemp the mode of a plain fopen (0666 & ~umask). */
-void cli_output_mode(int fd);
-
-/* Serialise `root` (checking that no number is NaN/inf) and write it. */
-int cli_write_json(const char *path, cJSON *root);
-
-/* Parse a strictly numeric option value; prints "OPTION: ..." and returns EXIT_USAGE on error. */
-int cli_parse_double(const char *opt, const char *s, double *out);
-int cli_parse_size(const char *opt, const char *s, size_t *out);
-
-/* Commands. argv[0] is the command name. */
 int cmd_spectrum(int argc, char **argv);
 int cmd_psd(int argc, char **argv);
 int cmd_synth(int argc, char **argv);
-int cmd_ukc(int argc, char **argv);
 int cmd_motion(int argc, char **argv);
+int cmd_rao(int argc, char **argv);
+int cmd_ukc(int argc, char **argv);
 int cmd_policy(int argc, char **argv);
+int cmd_simulate(int argc, char **argv);
+int cmd_optimize(int argc, char **argv);
+int cmd_chart(int argc, char **argv);
+/* fairway guideline CASE.json [--format json|table] [--tables] [-o FILE] */
+int cmd_guideline(int argc, char **argv);
+/* The JSON that `fairway guideline CASE.json` writes, computed from the case file `in` (warnings printed on
+ * stderr); *out is the caller's (cJSON_Delete). 0 or an exit status (message printed). */
+int guideline_result_json(const char *in, cJSON **out);
+/* fairway criterion --probability P | --per-transit p | --intensity L --years N
+ *                   --transits-per-year n [--events K] [--exactly] [--format json|table] [-o FILE] */
+int cmd_criterion(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 
 #endif

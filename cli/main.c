@@ -3,10 +3,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "chart_cmds.h"
-#include "guideline_cmds.h"
-#include "report_cmds.h"
-#include "simulate_cmds.h"
 
 static const char main_help[] =
     "usage: fairway COMMAND [ARGS]   (fairway COMMAND --help for each)\n"

@@ -1,5 +1,5 @@
 /* CLI helpers: diagnostics, JSON field access with named errors, atomic output. */
-#include "cli.h"
+#include "util.h"
 
 #include <errno.h>
 #include <math.h>

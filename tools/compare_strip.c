@@ -32,7 +32,7 @@
 #include <time.h>
 
 #include "tool_util.h"
-#include "../cli/chart.h"
+#include "chart/chart.h"
 
 #include "fairway/hull.h"
 #include "fairway/rao.h"

@@ -1,12 +1,12 @@
 /* Reproduces the tide-calibration fit figures of docs/environment.md.
- * Build: cc -std=c11 -O2 -Icore/include -Itests/unit tools/tide_fit.c build/builtin/libfairway.a -lm -o /tmp/tide_fit */
+ * Build: cc -std=c11 -O2 -Icore/include tools/tide_fit.c build/builtin/libfairway.a -lm -o /tmp/tide_fit */
 #include <stdio.h>
 #include <stdlib.h>
 #include <math.h>
 #include "fairway/tide.h"
 #include "fairway/climate.h"
 #include "fairway/gencheck.h"
-#include "campha_tables.h"
+#include "../fixtures/campha/campha_tables.h"
 int main(void){
   fw_tide_targets g={2.30,4.22,0.38}; fw_tide_residual r={0.0223,0.0132,0.0};
   fw_tide t; fw_tide_calib_info info; fw_error e={0};

@@ -14,7 +14,7 @@
 #include "fairway/climate.h"
 #include "fairway/gencheck.h"
 #include "fairway/stats.h"
-#include "campha_tables.h"
+#include "campha/campha_tables.h"
 
 Suite *climate_suite(void);
 

@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "fairway/fft.h"
-#include "fft_internal.h"
+#include "base/fft_internal.h"
 
 #define TOL_DFT 1e-12   /* max |X - X_naive| / max |X_naive| */
 #define TOL_ROUND 1e-13 /* max |inv(fwd(x)) - n x| / (n max |x|) */

@@ -23,7 +23,7 @@
 
 #include "fixture.h"
 #include "fairway/hull.h"
-#include "hull_internal.h"
+#include "ship/hull_internal.h"
 
 #define PI 3.14159265358979323846
 

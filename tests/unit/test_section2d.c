@@ -12,7 +12,7 @@
 
 #include "fairway/section2d.h"
 #include "fairway/waves.h"
-#include "section2d_internal.h"
+#include "ship/section2d_internal.h"
 
 #define PI 3.14159265358979323846
 static const double RHO = 1025.0, G = 9.81;

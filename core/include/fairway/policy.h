@@ -29,27 +29,12 @@
 #include "fairway/common.h"
 #include "fairway/guidelines.h"
 #include "fairway/rao.h"
+#include "fairway/rao_closed.h" /* fw_rao_factory_closed_form, the usual factory */
 #include "fairway/transit.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* A transfer-function source for `ship` (its draft in particular). The
- * caller of the factory owns the result and releases it with
- * fw_rao_source_free. NULL on error (err filled). */
-typedef fw_rao_source *(*fw_rao_factory)(const fw_ship *ship, void *ctx, fw_error *err);
-
-/* Closed form (fairway/rao_closed.h) from the ship's L, B, T and C_B.
- * ctx: NULL, or a `double *` gravity [m/s^2] (0 = FW_GRAVITY); pass the
- * case's &g when it sets one, so the source and the transit agree. */
-fw_rao_source *fw_rao_factory_closed_form(const fw_ship *ship, void *ctx, fw_error *err);
-
-/* A source that does not depend on the draft (a table): ctx is a
- * `fw_rao_source *` owned by the caller, which must outlive the result. The
- * result is a view sharing ctx's data; fw_rao_source_free on it leaves ctx
- * untouched. */
-fw_rao_source *fw_rao_factory_shared(const fw_ship *ship, void *ctx, fw_error *err);
 
 /* What fw_policy_compute computes besides allowed, p_touch and beta. */
 enum fw_policy_what {

@@ -25,6 +25,7 @@
 #ifndef FAIRWAY_RAO_H
 #define FAIRWAY_RAO_H
 
+#include "fairway/channel.h" /* fw_ship */
 #include "fairway/common.h"
 #include "fairway/fft.h" /* fw_complex */
 
@@ -73,6 +74,17 @@ int fw_rao_vertical(const fw_rao_source *src, const fw_rao_query *q, double x_m,
  * "depth_min_m"). The view does not own `inner`, which must outlive it; free the view with
  * fw_rao_source_free(). NULL on failure. */
 fw_rao_source *fw_rao_depth_view(const fw_rao_source *inner, double scale, double depth_min_m, fw_error *err);
+
+/* A transfer-function source for `ship` (its draft in particular). The
+ * caller of the factory owns the result and releases it with
+ * fw_rao_source_free. NULL on error (err filled). */
+typedef fw_rao_source *(*fw_rao_factory)(const fw_ship *ship, void *ctx, fw_error *err);
+
+/* A source that does not depend on the draft (a table): ctx is a
+ * `fw_rao_source *` owned by the caller, which must outlive the result. The
+ * result is a view sharing ctx's data; fw_rao_source_free on it leaves ctx
+ * untouched. */
+fw_rao_source *fw_rao_factory_shared(const fw_ship *ship, void *ctx, fw_error *err);
 
 #ifdef __cplusplus
 }

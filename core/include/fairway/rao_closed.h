@@ -46,6 +46,11 @@ int fw_closed_form_eval(const fw_closed_form_ship *ship, double omega, double sp
  * following waves (bow-down positive, e^{+i omega t}), as a real ship. */
 fw_rao_source *fw_rao_closed_form_new(const fw_closed_form_ship *ship, fw_error *err);
 
+/* Closed form (fairway/rao_closed.h) from the ship's L, B, T and C_B.
+ * ctx: NULL, or a `double *` gravity [m/s^2] (0 = FW_GRAVITY); pass the
+ * case's &g when it sets one, so the source and the transit agree. */
+fw_rao_source *fw_rao_factory_closed_form(const fw_ship *ship, void *ctx, fw_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -38,7 +38,6 @@
 #include "fairway/common.h"
 #include "fairway/fft.h" /* fw_complex */
 #include "fairway/hull.h"
-#include "fairway/policy.h"
 #include "fairway/rao.h"
 #include "fairway/rao_table.h"
 
