@@ -160,8 +160,9 @@ check-clang:
 	@echo "== core with clang =="
 	$(MAKE) --no-print-directory CC=clang WERROR=-Werror FFT=$(FFT) build/$(FFT)-clang/libfairway.a BUILD=build/$(FFT)-clang
 
-## test: everything: deps, unit tests for both FFT back ends, sanitizers (core and CLI), clang, CLI golden, chart and wasm tests
+## test: everything: deps, the layer rule, unit tests for both FFT back ends, sanitizers (core and CLI), clang, CLI golden, chart and wasm tests
 test: deps
+	$(MAKE) --no-print-directory check-layers
 	$(MAKE) --no-print-directory FFT=fftw WERROR=-Werror check-unit
 	$(MAKE) --no-print-directory FFT=builtin WERROR=-Werror check-unit
 	$(MAKE) --no-print-directory FFT=fftw SAN=1 WERROR=-Werror check-unit
@@ -213,7 +214,7 @@ uninstall:
 clean:
 	rm -rf build fairway
 
-# ---- strip theory validation (issue 7; helper "strip") ----
+# ---- strip theory validation (docs/strip_theory.md) ----
 # tools/compare_strip.c: the S175 strip-theory transfer functions beside VERES and PDStrip
 # (fixtures/rao), printed as Markdown for docs/strip_theory.md. Run from the repo root:
 #   make BUILD=build/fftw build/fftw/compare_strip && build/fftw/compare_strip [--charts docs/img] [N_STATIONS [N_PANELS]]
