@@ -32,7 +32,7 @@ static double bench(const fw_section2d *s, double depth)
         double t0 = bench_now(), t1;
         do {
             for (int i = 0; i < NF; i++) {
-                fw_section2d_wave wv = {w[i], k[i], 3.14159265358979};
+                fw_section2d_wave wv = {w[i], k[i], FW_PI};
                 fw_section2d_hydro hd;
                 if (fw_section2d_solve(s, w[i], depth, rho, g, &wv, &hd, NULL) == 0) sink += hd.a33;
             }
@@ -53,7 +53,7 @@ int main(void)
     int n = 0;
     y[n] = 0.0; z[n] = -T; n++;
     for (int i = 0; i <= 8; i++) {
-        double a = -0.5 * 3.14159265358979 + 0.5 * 3.14159265358979 * i / 8.0;
+        double a = -0.5 * FW_PI + 0.5 * FW_PI * i / 8.0;
         y[n] = hb - r + r * cos(a);
         z[n] = -T + r + r * sin(a);
         n++;

@@ -17,7 +17,6 @@
 
 #include "bench_util.h"
 
-#define PI 3.14159265358979323846
 #define NW 40
 #define SAMPLES 3
 
@@ -70,7 +69,7 @@ int main(void)
     s.lcg_m = 84.95 - 87.5;
     s.vcg_m = 9.55;
     s.kyy_m = 42.0;
-    double w[NW], sp = 10.0 * FW_KNOT_M_S, hd[3] = {120.0 * PI / 180.0, 150.0 * PI / 180.0, PI}, dp = 1.3 * 9.5;
+    double w[NW], sp = 10.0 * FW_KNOT_M_S, hd[3] = {120.0 * FW_PI / 180.0, 150.0 * FW_PI / 180.0, FW_PI}, dp = 1.3 * 9.5;
     for (int i = 0; i < NW; i++) w[i] = 0.2 + 1.4 * i / (NW - 1.0);
     fw_strip_grid g = {&sp, 1, hd, 3, w, NW, &dp, 1};
     const double solves = 31.0 * NW * 3.0;

@@ -21,7 +21,6 @@
 
 #define NW 200
 #define SAMPLES 9
-#define PI 3.14159265358979323846
 
 static volatile double sink;
 
@@ -39,7 +38,7 @@ static fw_transit_case the_case(void)
     c.channel.count = 1;
     c.water_level_m = 2.3;
     c.speed_m_s = 10.0 * FW_KNOT_M_S;
-    c.heading_rad = PI;
+    c.heading_rad = FW_PI;
     return c;
 }
 

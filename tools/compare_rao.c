@@ -23,7 +23,6 @@
 #include "fairway/spectrum.h"
 #include "fairway/waves.h"
 
-#define PI 3.14159265358979323846
 
 /* S175 */
 #define LPP 175.0
@@ -84,11 +83,11 @@ static void eval_tf(const fw_rao_source *src, const fw_rao_query *q, tf_row *out
     }
 }
 
-static double lambda_l(double omega, double depth) { return 2.0 * PI / wave_number(omega, depth) / LPP; }
+static double lambda_l(double omega, double depth) { return 2.0 * FW_PI / wave_number(omega, depth) / LPP; }
 
 static fw_rao_query head(double kn, double depth)
 {
-    fw_rao_query q = {kn * FW_KNOT_M_S, PI, depth};
+    fw_rao_query q = {kn * FW_KNOT_M_S, FW_PI, depth};
     return q;
 }
 

@@ -42,7 +42,6 @@
 #include "fairway/strip.h"
 #include "fairway/waves.h"
 
-#define PI 3.14159265358979323846
 #define LPP 175.0
 #define DRAFT 9.5
 #define G 9.81
@@ -138,12 +137,12 @@ static void veres_charts(const fw_strip_ship *s, const fw_rao_source *ve, const 
 {
     enum { NF = 76, NS = 3 };
     const double kn[NS] = {0.0, 10.0, 15.0}, lo = 0.5, hi = 3.0;
-    double sp[NS], hd = PI, dp = INFINITY, w[NF], lam[NF];
+    double sp[NS], hd = FW_PI, dp = INFINITY, w[NF], lam[NF];
     for (int i = 0; i < NS; i++) sp[i] = kn[i] * FW_KNOT_M_S;
     for (int i = 0; i < NF; i++) { /* omega increasing = lambda/L decreasing */
         lam[NF - 1 - i] = lo + (hi - lo) * i / (NF - 1.0);
     }
-    for (int i = 0; i < NF; i++) w[i] = sqrt(2.0 * PI * G / (lam[i] * LPP));
+    for (int i = 0; i < NF; i++) w[i] = sqrt(2.0 * FW_PI * G / (lam[i] * LPP));
     fw_strip_grid g = {sp, NS, &hd, 1, w, NF, &dp, 1};
     fw_rao_table *t = NULL;
     fw_strip_info info;
@@ -152,7 +151,7 @@ static void veres_charts(const fw_strip_ship *s, const fw_rao_source *ve, const 
     double vw[64], vl[64];
     size_t nv = 0;
     for (size_t i = 0; i < vt->n_omega && nv < 64; i++) {
-        double om = vt->omega_rad_s[i], l = 2.0 * PI * G / (om * om) / LPP;
+        double om = vt->omega_rad_s[i], l = 2.0 * FW_PI * G / (om * om) / LPP;
         if (l >= lo - 1e-9 && l <= hi + 1e-9) { vw[nv] = om; vl[nv++] = l; }
     }
     chart *ch = chart_begin("S175 heave, head seas, deep water: strip theory vs VERES", "wave length / ship length lambda/L", "",
@@ -195,10 +194,10 @@ static void veres_table(const fw_strip_ship *s, const fw_rao_source *ve, const f
     double w[64];
     size_t n = 0;
     for (size_t i = 0; i < vt->n_omega && n < 64; i++) {
-        double om = vt->omega_rad_s[i], lam = 2.0 * PI * G / (om * om) / LPP;
+        double om = vt->omega_rad_s[i], lam = 2.0 * FW_PI * G / (om * om) / LPP;
         if (lam >= 0.6 - 1e-9 && lam <= 3.0 + 1e-9) w[n++] = om;
     }
-    double sp = kn * FW_KNOT_M_S, hd = head_deg * PI / 180.0, dp = INFINITY;
+    double sp = kn * FW_KNOT_M_S, hd = head_deg * FW_PI / 180.0, dp = INFINITY;
     fw_strip_grid g = {&sp, 1, &hd, 1, w, n, &dp, 1};
     fw_rao_table *t = NULL;
     fw_strip_info info;
@@ -222,7 +221,7 @@ static void veres_table(const fw_strip_ship *s, const fw_rao_source *ve, const f
         int ih = fabs(rh - 1.0) <= BAND, ip = fabs(rp - 1.0) <= BAND;
         in_h += (size_t)ih;
         in_p += (size_t)ip;
-        printf("| %.3f | %.2f | %.3f | %.3f | %.2f%s | %.3f | %.3f | %.2f%s |\n", w[i], 2.0 * PI / k / LPP, hs, hv, rh, ih ? "" : " ✗", ps,
+        printf("| %.3f | %.2f | %.3f | %.3f | %.2f%s | %.3f | %.3f | %.2f%s |\n", w[i], 2.0 * FW_PI / k / LPP, hs, hv, rh, ih ? "" : " ✗", ps,
                pv, rp, ip ? "" : " ✗");
     }
     if (beam) {
@@ -320,7 +319,7 @@ static void pdstrip_tables(const fw_strip_ship *s, const fw_rao_source *pd, cons
     enum { NW = 57 };
     double w[NW];
     for (int i = 0; i < NW; i++) w[i] = 0.2 + 0.025 * i;
-    double sp[2] = {10.0 * FW_KNOT_M_S, 15.0 * FW_KNOT_M_S}, hd = PI, dp[3] = {1.3 * DRAFT, 2.0 * DRAFT, INFINITY};
+    double sp[2] = {10.0 * FW_KNOT_M_S, 15.0 * FW_KNOT_M_S}, hd = FW_PI, dp[3] = {1.3 * DRAFT, 2.0 * DRAFT, INFINITY};
     fw_strip_grid g = {sp, 2, &hd, 1, w, NW, dp, 3};
     fw_rao_table *t = NULL;
     fw_strip_info info;
@@ -337,7 +336,7 @@ static void pdstrip_tables(const fw_strip_ship *s, const fw_rao_source *pd, cons
            NW, dt, info.n_regularised);
     for (int id = 2; id >= 0; id--)
         for (int is = 0; is < 2; is++) {
-            fw_rao_query q = {sp[is], PI, dp[id]};
+            fw_rao_query q = {sp[is], FW_PI, dp[id]};
             fw_transit_tf *ts = stern_tf(src, &q, fine, nf), *tp = stern_tf(pd, &q, fine, nf);
             fw_transit_tf *tv = isinf(dp[id]) ? stern_tf(ve, &q, fine, nf) : NULL;
             if (isinf(dp[id])) printf("\n**Stern m0, deep water, %g kn, head seas** (VERES beside, not counted)\n\n", sp[is] / FW_KNOT_M_S);
@@ -370,7 +369,7 @@ static void pdstrip_tables(const fw_strip_ship *s, const fw_rao_source *pd, cons
     fw_rao_table_free(t);
     if (chart_dir) pdstrip_charts();
     /* beyond the brief: bow-quartering seas 150 and 120 deg, 10 kn, h/T = 2.0 and 1.3 */
-    double hq[2] = {120.0 * PI / 180.0, 150.0 * PI / 180.0};
+    double hq[2] = {120.0 * FW_PI / 180.0, 150.0 * FW_PI / 180.0};
     fw_strip_grid g2 = {sp, 1, hq, 2, w, NW, dp, 2};
     t = NULL;
     if (fw_strip_compute(s, &g2, &t, NULL, &info, &e)) die("strip", &e);
@@ -382,7 +381,7 @@ static void pdstrip_tables(const fw_strip_ship *s, const fw_rao_source *pd, cons
             fw_rao_query q = {sp[0], hq[ih], dp[id]};
             fw_transit_tf *ts = stern_tf(src, &q, fine, nf), *tp = stern_tf(pd, &q, fine, nf);
             printf("\n**Stern m0, h = %.2f m (h/T = %.1f), %g kn, heading %.0f deg** (not part of the brief's count)\n\n", dp[id],
-                   dp[id] / DRAFT, sp[0] / FW_KNOT_M_S, hq[ih] * 180.0 / PI);
+                   dp[id] / DRAFT, sp[0] / FW_KNOT_M_S, hq[ih] * 180.0 / FW_PI);
             printf("| Tz [s] | m0 strip [m²] | m0 PDStrip [m²] | strip/PDStrip |\n|---|---|---|---|\n");
             for (int it = 0; it < N_TZ; it++) {
                 double tz = 6.0 + it, a = m0_of(ts, tz), b = m0_of(tp, tz);

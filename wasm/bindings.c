@@ -151,7 +151,7 @@ int fwb_spectrum(int kind, double hs_m, double tz_s, double tp_s, double gamma, 
         if (s) memcpy(s, v, nn * sizeof *v);
         if (moments) {
             double out[FWB_MOMENTS_N] = {m.m_1, m.m0, m.m1, m.m2, m.m4, m.hm0_m, m.tz_s, m.t01_s, m.te_s,
-                                         2.0 * 3.14159265358979323846 / spec.wp, fw_spectrum_moment_exact(&spec, 0)};
+                                         2.0 * FW_PI / spec.wp, fw_spectrum_moment_exact(&spec, 0)};
             memcpy(moments, out, sizeof out);
         }
     }

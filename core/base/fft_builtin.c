@@ -45,7 +45,7 @@ _Static_assert(sizeof(fw_complex) == 2 * sizeof(double),
 
 #define FWB_MAX_STAGES 64
 #define FWB_GENERIC_MAX FW_FFT_BUILTIN_GENERIC_MAX
-#define FWB_QUARTER_PI 0.785398163397448309615660845819875721
+#define FWB_QUARTER_PI (FW_PI / 4.0)
 
 /* Largest n accepted: keeps 8 k and table sizes far from overflow. */
 #define FWB_N_MAX ((size_t)1 << (sizeof(size_t) >= 8 ? 56 : 26))

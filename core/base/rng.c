@@ -4,6 +4,7 @@
  * descriptions (Salmon et al. 2011; Marsaglia & Bray 1964; Marsaglia & Tsang
  * 2000; Hörmann 1993).
  */
+#include "fairway/common.h"
 #include "fairway/rng.h"
 #include "fairway/stats.h"
 
@@ -186,7 +187,7 @@ static double poisson_logpmf(double k, double lambda)
     if (k == 0.0)
         return -lambda;
     /* k log(lambda/k) + (k - lambda) - log sqrt(2 pi k) - remainder(k) */
-    return k * log1p((lambda - k) / k) + (k - lambda) - 0.5 * log(6.283185307179586 * k) -
+    return k * log1p((lambda - k) / k) + (k - lambda) - 0.5 * log(2.0 * FW_PI * k) -
            stirling_remainder(k);
 }
 

@@ -4,6 +4,7 @@
  * docs/numerics.md; the code is written for fairway from those descriptions.
  * Error rule: NaN for NaN arguments and invalid parameters (see stats.h).
  */
+#include "fairway/common.h"
 #include "fairway/stats.h"
 
 #include <float.h>
@@ -15,7 +16,7 @@
 
 #define LN_SQRT_2PI 0.91893853320467274178  /* log(sqrt(2 pi)) */
 #define INV_SQRT_2PI 0.39894228040143267794 /* 1/sqrt(2 pi) */
-#define TWO_PI 6.283185307179586477
+#define TWO_PI (2.0 * FW_PI)
 #define EULER_GAMMA 0.57721566490153286061
 
 /* Horner evaluation, coefficients from the highest power down. */

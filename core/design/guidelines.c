@@ -10,7 +10,7 @@
 
 #include "guidelines_internal.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (FW_PI / 180.0)
 
 /* ------------------------------------------------------------ method names */
 

@@ -6,8 +6,6 @@
 #include "fairway/numeric.h"
 #include "fairway/stats.h"
 
-#define FW_PI 3.14159265358979323846
-
 double fw_crossing_rate(double m0, double m2, double beta)
 {
     if (!(m0 > 0.0) || !(m2 >= 0.0)) return 0.0;

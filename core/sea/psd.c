@@ -6,8 +6,6 @@
 
 #include "fairway/fft.h"
 
-#define FW_PI 3.14159265358979323846
-
 fw_welch_opts fw_welch_defaults(void)
 {
     fw_welch_opts o;

@@ -6,8 +6,6 @@
 
 #include "fairway/numeric.h"
 
-#define FW_PI 3.14159265358979323846
-
 /* JONSWAP peak-enhancement exponent r(omega). */
 static double jonswap_r(const fw_spectrum *s, double w)
 {

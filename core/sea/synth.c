@@ -7,8 +7,6 @@
 #include "fairway/fft.h"
 #include "fairway/spectrum.h"
 
-#define FW_PI 3.14159265358979323846
-
 double fw_spectrum_density_cb(double omega, void *ctx)
 {
     return fw_spectrum_eval((const fw_spectrum *)ctx, omega);

@@ -9,8 +9,7 @@
 
 #include "fairway/numeric.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
-#define PI 3.14159265358979323846
+#define DEG (FW_PI / 180.0)
 
 static const struct {
     const char *name;
@@ -189,7 +188,7 @@ static double g_cos(double y, double a2)
     double c = y / a2;
     if (c <= -1.0) return 1.0;
     if (c >= 1.0) return 0.0;
-    return acos(c) / PI;
+    return acos(c) / FW_PI;
 }
 
 /* P(Z0 + A1 cos U + A2 cos V + R > z) for the (validated, n <= 2) tide. */
@@ -223,7 +222,7 @@ static double exc_prob(const fw_tide *t, double z)
     double s = 0.0;
     int nu = a1 > 0.0 ? EXC_NU : 1;
     for (int i = 0; i < nu; i++) {
-        double u = PI * (i + 0.5) / nu;
+        double u = FW_PI * (i + 0.5) / nu;
         double base = z - t->z0_m - a1 * cos(u);
         double si = 0.0;
         for (int j = 0; j < nr; j++) si += wn[j] * g_cos(base - rn[j], a2);

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 
 struct fw_hull {
     size_t n;       /* stations */
@@ -475,7 +474,7 @@ fw_hull *fw_hull_resample(const fw_hull *h, size_t n_station, fw_error *err)
     double xc = 0.5 * (x0 + x1), hl = 0.5 * (x1 - x0);
     size_t total = 0, seg = 0;
     for (size_t k = 0; k < n_station; k++) { /* positions and sizes */
-        double x = k == 0 ? x0 : k == n_station - 1 ? x1 : xc - hl * cos(PI * (double)k / (double)(n_station - 1));
+        double x = k == 0 ? x0 : k == n_station - 1 ? x1 : xc - hl * cos(FW_PI * (double)k / (double)(n_station - 1));
         while (seg + 2 < h->n && h->x[seg + 1] <= x) seg++;
         xs[k] = x;
         sg[k] = seg;

@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 
 /* ------------------------------------------------------------------ */
 /* sectional-area curve                                                */
@@ -103,7 +102,7 @@ static double poly_area(const double *y, const double *z, size_t m)
 static size_t superellipse(double b, double t, double n, double *y, double *z)
 {
     for (size_t j = 0; j < SE_PTS; j++) {
-        double th = 0.5 * PI * (double)j / (double)(SE_PTS - 1);
+        double th = 0.5 * FW_PI * (double)j / (double)(SE_PTS - 1);
         double s = sin(th), c = cos(th);
         y[j] = 0.5 * b * (j == SE_PTS - 1 ? 1.0 : pow(s, 2.0 / n));
         z[j] = t - t * (j == SE_PTS - 1 ? 0.0 : pow(c, 2.0 / n));
@@ -124,7 +123,7 @@ static size_t bilge(double b, double t, double r, double *y, double *z)
     } else {
         if (hb - r > 0.0) y[m] = hb - r, z[m] = 0.0, m++;
         for (size_t j = 1; j < ARC_PTS; j++) {
-            double th = 0.5 * PI * (double)j / (double)(ARC_PTS - 1); /* from the bottom to the side */
+            double th = 0.5 * FW_PI * (double)j / (double)(ARC_PTS - 1); /* from the bottom to the side */
             y[m] = hb - r + r * sin(th);
             z[m] = r - r * cos(th);
             m++;
@@ -154,7 +153,7 @@ static size_t make_section(double area, double b, double t, double *y, double *z
         y[1] = 0.5 * b, z[1] = t;
         m = 2;
     } else {
-        double r2 = b * t * (1.0 - sigma) / (2.0 - PI / 2.0);
+        double r2 = b * t * (1.0 - sigma) / (2.0 - FW_PI / 2.0);
         double r = sqrt(r2);
         if (sigma >= 0.9 && r <= 0.5 * b && r <= t) {
             /* bisection on r for the polygon's area (the arc is polygonal) */
@@ -341,7 +340,7 @@ fw_hull *fw_hull_from_particulars(const fw_hull_particulars *p, fw_error *err)
         fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
         goto done;
     }
-    for (size_t k = 0; k < n; k++) xs[k] = -0.5 * L * cos(PI * (double)k / (double)(n - 1));
+    for (size_t k = 0; k < n; k++) xs[k] = -0.5 * L * cos(FW_PI * (double)k / (double)(n - 1));
     xs[0] = -0.5 * L;
     xs[n - 1] = 0.5 * L;
     for (int pass = 0; pass < 3; pass++) {

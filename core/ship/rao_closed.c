@@ -7,8 +7,6 @@
 #include "fairway/waves.h"
 #include "motion_k.h"
 
-#define FW_PI 3.14159265358979323846
-
 /* sin(x)/x and (sin s - s cos s)/s^2 without cancellation near 0. */
 static double sinc(double x)
 {

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 
 /* ------------------------------------------------------------------ */
 /* the shared reader                                                   */
@@ -157,12 +156,12 @@ int fw_rt_csv_rows(const char *text, size_t len, const fw_rt_csv_spec *spec, fw_
         }
         fw_rt_row *r = &rows[nrows++];
         r->speed_m_s = v[FW_RT_C_SPEED] * FW_KNOT_M_S;
-        r->heading_rad = v[FW_RT_C_HEADING] / 180.0 * PI;
+        r->heading_rad = v[FW_RT_C_HEADING] / 180.0 * FW_PI;
         r->omega = v[FW_RT_C_OMEGA];
         double d = colpos[FW_RT_C_DEPTH] >= 0 ? v[FW_RT_C_DEPTH] : INFINITY;
         if (spec->deep_from_m > 0 && d >= spec->deep_from_m) d = INFINITY;
         r->depth_m = d;
-        double ph = v[FW_RT_C_HPH] / 180.0 * PI, pp = v[FW_RT_C_PPH] / 180.0 * PI;
+        double ph = v[FW_RT_C_HPH] / 180.0 * FW_PI, pp = v[FW_RT_C_PPH] / 180.0 * FW_PI;
         r->heave = (fw_complex){v[FW_RT_C_HAMP] * cos(ph), v[FW_RT_C_HAMP] * sin(ph)};
         r->pitch = (fw_complex){v[FW_RT_C_PAMP] * cos(pp), v[FW_RT_C_PAMP] * sin(pp)};
         r->line = lines.lineno;
@@ -304,7 +303,7 @@ static size_t bounded_len(const char *s, size_t max)
 }
 
 static double amp(fw_complex c) { return hypot(c.re, c.im); }
-static double phase_deg(fw_complex c) { return (c.re == 0.0 && c.im == 0.0) ? 0.0 : atan2(c.im, c.re) * (180.0 / PI); }
+static double phase_deg(fw_complex c) { return (c.re == 0.0 && c.im == 0.0) ? 0.0 : atan2(c.im, c.re) * (180.0 / FW_PI); }
 
 int fw_rao_table_write_csv(const fw_rao_table *t, char **text_out, size_t *len, fw_error *err)
 {
@@ -334,7 +333,7 @@ int fw_rao_table_write_csv(const fw_rao_table *t, char **text_out, size_t *len, 
             for (size_t ih = 0; ih < t->n_heading; ih++)
                 for (size_t iw = 0; iw < t->n_omega; iw++) {
                     size_t k = fw_rao_table_index(t, id, is, ih, iw);
-                    put(&b, "%.17g,%.17g,%.17g,", t->speed_m_s[is] / FW_KNOT_M_S, t->heading_rad[ih] / PI * 180.0,
+                    put(&b, "%.17g,%.17g,%.17g,", t->speed_m_s[is] / FW_KNOT_M_S, t->heading_rad[ih] / FW_PI * 180.0,
                         t->omega_rad_s[iw]);
                     if (t->n_depth) {
                         if (isinf(t->depth_m[id])) put(&b, "inf,");

@@ -9,8 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-#define RAD2DEG (180.0 / PI)
+#define RAD2DEG (180.0 / FW_PI)
 #define GRID_TOL 1e-9 /* relative tolerance at the ends of a grid */
 
 /* ------------------------------------------------------------------ */
@@ -146,7 +145,7 @@ int fw_rao_table_validate(const fw_rao_table *t, fw_error *err)
                          err)))
         return rc;
     if ((rc = check_grid(t->heading_rad, t->n_heading, "heading_deg", "heading", RAD2DEG, "deg", 0.0,
-                         PI * (1.0 + GRID_TOL), 0, err)))
+                         FW_PI * (1.0 + GRID_TOL), 0, err)))
         return rc;
     if ((rc = check_grid(t->omega_rad_s, t->n_omega, "omega_rad_s", "omega_rad_s", 1.0, "rad/s", DBL_MIN, DBL_MAX, 0,
                          err)))
@@ -193,7 +192,7 @@ static fw_complex blend(fw_complex a, fw_complex b, double w)
     /* nodes in opposition: the direction of c is undefined; turn the phase
      * linearly the short way instead */
     double pa = atan2(a.im, a.re), pb = atan2(b.im, b.re);
-    double d = remainder(pb - pa, 2.0 * PI);
+    double d = remainder(pb - pa, 2.0 * FW_PI);
     double p = pa + w * d;
     return (fw_complex){amp * cos(p), amp * sin(p)};
 }
@@ -289,11 +288,11 @@ static int table_eval(const void *vctx, const fw_rao_query *q, const double *ome
     /* heading: reduce to [0, pi] by periodicity and port/starboard symmetry */
     double mu = q->heading_rad;
     if (!isfinite(mu)) return fw_error_set(err, FW_EINVAL, "heading_deg", "rao table: heading not finite");
-    mu = fmod(mu, 2.0 * PI);
-    if (mu < 0.0) mu += 2.0 * PI;
-    if (mu > PI) mu = 2.0 * PI - mu;
+    mu = fmod(mu, 2.0 * FW_PI);
+    if (mu < 0.0) mu += 2.0 * FW_PI;
+    if (mu > FW_PI) mu = 2.0 * FW_PI - mu;
     double mu_in = mu;
-    if (clamp_range(t->heading_rad, t->n_heading, range_tol(t->heading_rad, t->n_heading, PI), &mu))
+    if (clamp_range(t->heading_rad, t->n_heading, range_tol(t->heading_rad, t->n_heading, FW_PI), &mu))
         return fw_error_set(err, FW_EDOMAIN, "heading_deg",
                             "rao table: heading %g deg outside the table's range %g..%g deg", mu_in * RAD2DEG,
                             t->heading_rad[0] * RAD2DEG, t->heading_rad[t->n_heading - 1] * RAD2DEG);

@@ -13,7 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 #define DOF_HEAVE 3
 #define DOF_PITCH 5
 
@@ -246,8 +245,8 @@ int fw_rao_table_parse_re1(const char *text, size_t len, fw_rao_table **out, fw_
         for (size_t ih = 0; ih < nh; ih++) {
             size_t jh = dir_h < 0 ? ih : nh - 1 - ih;
             if (iv == 0) {
-                double mu = PI - hd[jh] * (PI / 180.0);
-                t->heading_rad[ih] = fmin(fmax(mu, 0.0), PI);
+                double mu = FW_PI - hd[jh] * (FW_PI / 180.0);
+                t->heading_rad[ih] = fmin(fmax(mu, 0.0), FW_PI);
             }
             for (size_t iw = 0; iw < nf; iw++) {
                 size_t jw = dir_w > 0 ? iw : nf - 1 - iw;

@@ -7,8 +7,6 @@
 #include "fairway/waves.h"
 #include "motion_k.h"
 
-#define FW_PI 3.14159265358979323846
-
 void fw_transit_tf_free(fw_transit_tf *tf)
 {
     if (!tf) return;

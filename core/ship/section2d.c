@@ -29,7 +29,6 @@
 #include "fairway/waves.h"
 #include "section2d_internal.h"
 
-#define S2D_PI 3.14159265358979323846
 #define S2D_EULER 0.57721566490153286061
 
 #define NG 2            /* Gauss points per panel for the regular part of G */
@@ -91,7 +90,7 @@ static double legendre(int n, double t, double *dp)
 static void gauss_legendre(int n, double *x, double *w)
 {
     for (int i = 0; i < (n + 1) / 2; i++) {
-        double t = cos(S2D_PI * (i + 0.75) / (n + 0.5));
+        double t = cos(FW_PI * (i + 0.75) / (n + 0.5));
         double dp = 1.0;
         for (int it = 0; it < 100; it++) {
             double dt = legendre(n, t, &dp) / dp;
@@ -303,8 +302,8 @@ typedef struct gpt {
 /* Roots k_m h in ((m - 1/2) pi, m pi) of x tan x = -Kh (x sin x + Kh cos x = 0). */
 static double evanescent_root(int m, double Kh)
 {
-    double lo = (m - 0.5) * S2D_PI, hi = m * S2D_PI;
-    double x = hi - Kh / (m * S2D_PI);
+    double lo = (m - 0.5) * FW_PI, hi = m * FW_PI;
+    double x = hi - Kh / (m * FW_PI);
     if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
     for (int it = 0; it < 100; it++) {
         double f = x * sin(x) + Kh * cos(x);
@@ -389,16 +388,16 @@ static void ctx_init(gctx *c, double K, double h)
 
     /* evanescent modes: enough for e^{-k_m 0.5 h} < 1e-12 */
     int nm = 0;
-    c->pih = S2D_PI / h;
+    c->pih = FW_PI / h;
     for (int m = 1; m <= NM_MAX; m++) {
         double x = evanescent_root(m, K * h);
         double km = x / h;
         double Nm = 0.5 * h * (1.0 + sin(2.0 * x) / (2.0 * x));
         c->km[nm] = km;
-        c->cm[nm] = S2D_PI / (km * Nm);
+        c->cm[nm] = FW_PI / (km * Nm);
         c->dk[nm] = nm ? km - c->km[nm - 1] - c->pih : 0.0;
         nm++;
-        if ((m - 0.5) * S2D_PI * SERIES_Y > 28.0) break;
+        if ((m - 0.5) * FW_PI * SERIES_Y > 28.0) break;
     }
     c->nm = nm;
 }
@@ -463,13 +462,13 @@ static void green_e1part(const gctx *c, e1tab *tab, const gpt *p, const gpt *q, 
     double cKY = p->cK * q->cK + sg * p->sK * q->sK;
     double sKY = p->sK * q->cK - sg * p->cK * q->sK;
     double sKaY = sY * sKY; /* sin K|Y| */
-    double G = -2.0 * creal(g) + 2.0 * c->lnK + 2.0 * S2D_PI * ev * sKaY;
-    double Gy = 2.0 * K * sY * cimag(f) + 2.0 * S2D_PI * K * ev * cKY * sY;
-    double Gz = -2.0 * K * creal(f) + 2.0 * S2D_PI * K * ev * sKaY;
+    double G = -2.0 * creal(g) + 2.0 * c->lnK + 2.0 * FW_PI * ev * sKaY;
+    double Gy = 2.0 * K * sY * cimag(f) + 2.0 * FW_PI * K * ev * cKY * sY;
+    double Gz = -2.0 * K * creal(f) + 2.0 * FW_PI * K * ev * sKaY;
     if (c->deep) {
-        out[0] = G + I * (2.0 * S2D_PI * ev * cKY);
-        out[1] = Gy + I * (-2.0 * S2D_PI * K * ev * sKY);
-        out[2] = Gz + I * (2.0 * S2D_PI * K * ev * cKY);
+        out[0] = G + I * (2.0 * FW_PI * ev * cKY);
+        out[1] = Gy + I * (-2.0 * FW_PI * K * ev * sKY);
+        out[2] = Gz + I * (2.0 * FW_PI * K * ev * cKY);
         return;
     }
     double k0 = c->k0;
@@ -477,7 +476,7 @@ static void green_e1part(const gctx *c, e1tab *tab, const gpt *p, const gpt *q, 
     double Cp = p->A0 + p->B0, Cq = q->A0 + q->B0;
     double c0Y = p->c0 * q->c0 + sg * p->s0 * q->s0;
     double s0Y = p->s0 * q->c0 - sg * p->c0 * q->s0;
-    double im = 2.0 * S2D_PI / c->D0;
+    double im = 2.0 * FW_PI / c->D0;
     out[0] = (G - c->lnh) + I * (im * Cp * Cq * c0Y);
     out[1] = Gy + I * (-im * Cp * Cq * k0 * s0Y);
     out[2] = Gz + I * (im * k0 * (p->A0 - p->B0) * Cq * c0Y);
@@ -545,7 +544,7 @@ static void green_series(const gctx *c, const gpt *p, const gpt *q, double sg, c
     double Y = p->y - sg * q->y, aY = fabs(Y), sY = Y >= 0.0 ? 1.0 : -1.0;
     double k0 = c->k0;
     double Cp = p->A0 + p->B0, Cq = q->A0 + q->B0;
-    double amp = 2.0 * S2D_PI / c->D0;
+    double amp = 2.0 * FW_PI / c->D0;
     double ek = k0 * aY;
     cplx e = cos(ek) - I * sin(ek);
     cplx G = I * amp * Cp * Cq * e;
@@ -727,7 +726,7 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
         double ay = cy[i] - cy[i - 1], az = cz[i] - cz[i - 1];
         double by = cy[i + 1] - cy[i], bz = cz[i + 1] - cz[i];
         double cs = (ay * by + az * bz) / (hypot(ay, az) * hypot(by, bz));
-        if (cs < cos(15.0 * S2D_PI / 180.0)) bp[nb++] = i;
+        if (cs < cos(15.0 * FW_PI / 180.0)) bp[nb++] = i;
     }
     bp[nb++] = m - 1;
     size_t npiece = nb - 1, total = 0;
@@ -810,7 +809,7 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
     s->area = 2.0 * ahalf;
     {
         double teq = s->area / s->beam;
-        s->kirr1 = (S2D_PI / s->beam) / tanh(S2D_PI * teq / s->beam);
+        s->kirr1 = (FW_PI / s->beam) / tanh(FW_PI * teq / s->beam);
     }
     /* analytic ln r + ln r1 influences */
     size_t N = s->n;
@@ -823,7 +822,7 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
             log_panel(pi->ym, pi->zm, sg * pj->y1, pj->z1, sg * pj->y2, pj->z2, &v1, &gy1, &gz1);
             log_panel(pi->ym, pi->zm, sg * pj->y1, -pj->z1, sg * pj->y2, -pj->z2, &v2, &gy2, &gz2);
             double dn = pi->ny * (gy1 + gy2) + pi->nz * (gz1 + gz2);
-            if (jj == i) dn = S2D_PI + pi->ny * gy2 + pi->nz * gz2;
+            if (jj == i) dn = FW_PI + pi->ny * gy2 + pi->nz * gz2;
             s->lv[i * 2 * N + jj] = v1 + v2;
             s->ld[i * 2 * N + jj] = i < s->np ? dn : 0.0;
         }
@@ -1048,7 +1047,7 @@ static int assemble(const fw_section2d *s, const gctx *c, work *wk, fw_error *er
             }
             wk->V[i * N + j] = val;
             /* lid rows: dphi/dz = 0 just below the lid, i.e. K phi - 2 pi sigma = 0 */
-            wk->M[i * N + j] = i < NP ? dn : c->K * val - (i == j ? 2.0 * S2D_PI : 0.0);
+            wk->M[i * N + j] = i < NP ? dn : c->K * val - (i == j ? 2.0 * FW_PI : 0.0);
         }
     }
     return FW_OK;
@@ -1136,7 +1135,7 @@ int fw_section2d_solve(const fw_section2d *s, double omega_e, double depth_m, do
             H += sig[j] * acc;
         }
         double E00 = c.deep ? 1.0 : 1.0 + c.E2k0;
-        out->wave_amp = K * 2.0 * S2D_PI / c.D0 * E00 * cabs(H);
+        out->wave_amp = K * 2.0 * FW_PI / c.D0 * E00 * cabs(H);
 
         if (wave) {
             double om = wave->omega_rad_s, k = wave->k_rad_m, sb = sin(wave->heading_rad);
@@ -1184,7 +1183,7 @@ int fw_section2d_solve(const fw_section2d *s, double omega_e, double depth_m, do
         /* irregular frequencies of the equivalent rectangle, n = 1..3 */
         double teq = s->area / s->beam;
         for (int nn = 1; nn <= 3; nn++) {
-            double Kn = (nn * S2D_PI / s->beam) / tanh(nn * S2D_PI * teq / s->beam);
+            double Kn = (nn * FW_PI / s->beam) / tanh(nn * FW_PI * teq / s->beam);
             if (fabs(K / Kn - 1.0) < 0.05) out->flags |= FW_SECTION2D_NEAR_IRREGULAR;
         }
     }

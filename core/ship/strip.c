@@ -12,7 +12,6 @@
 #include "fairway/section2d.h"
 #include "fairway/waves.h"
 
-#define PI 3.14159265358979323846
 #define DEFAULT_RHO 1025.0
 #define DEFAULT_CACHE 64
 
@@ -275,7 +274,7 @@ int fw_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *grid, fw_ra
     if (!isfinite(kg) || kg < 0.0) return fw_error_set(err, FW_EINVAL, "vcg_m", "must be >= 0 above base, got %g", kg);
     int rc;
     if ((rc = check_axis(grid->speed_m_s, grid->n_speed, "speed_kn", 0.0, 30.0, 0, 1.0 / FW_KNOT_M_S, err))) return rc;
-    if ((rc = check_axis(grid->heading_rad, grid->n_heading, "heading_deg", 0.0, PI * (1 + 1e-12), 0, 180.0 / PI, err))) return rc;
+    if ((rc = check_axis(grid->heading_rad, grid->n_heading, "heading_deg", 0.0, FW_PI * (1 + 1e-12), 0, 180.0 / FW_PI, err))) return rc;
     if ((rc = check_axis(grid->omega_rad_s, grid->n_omega, "omega_rad_s", 1e-6, 100.0, 0, 1.0, err))) return rc;
     if ((rc = check_axis(grid->depth_m, grid->n_depth, "depth_m", 0.0, 1e7, 1, 1.0, err))) return rc;
     for (size_t i = 0; i < grid->n_depth; i++)

@@ -12,7 +12,6 @@
 #include "risk/transit_k.h"
 #include "ship/motion_k.h"
 
-#define SIM_PI 3.14159265358979323846
 
 /* The result of one sub-passage at one level. */
 typedef struct sim_eval_seg {
@@ -94,7 +93,7 @@ int fw_sim_dredged_volume(const fw_channel *existing, const fw_channel *option, 
 double fw_sim_student_t(double p, double nu)
 {
     if (!(p > 0.5 && p < 1.0) || !(nu >= 1.0)) return NAN;
-    if (nu == 1.0) return tan(SIM_PI * (p - 0.5));
+    if (nu == 1.0) return tan(FW_PI * (p - 0.5));
     if (nu == 2.0) return (2.0 * p - 1.0) / sqrt(2.0 * p * (1.0 - p));
     double z = fw_norm_ppf(p), z2 = z * z;
     double g1 = (z2 + 1.0) * z / 4.0;
@@ -467,7 +466,7 @@ static size_t heading_class(fw_sim_cache *c, const fw_seastate *sea)
     if (isnan(c->head_rad[k])) {
         double deg = isnan(sea->angle_deg) ? (isnan(c->s->others_heading_deg) ? 180.0 : c->s->others_heading_deg)
                                            : sea->angle_deg;
-        c->head_rad[k] = fold_heading_deg(deg) * SIM_PI / 180.0;
+        c->head_rad[k] = fold_heading_deg(deg) * FW_PI / 180.0;
     }
     return k;
 }

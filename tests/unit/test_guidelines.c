@@ -25,8 +25,7 @@
 
 #include "fairway/guidelines.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#define DEG (FW_PI / 180.0)
 
 Suite *guidelines_suite(void);
 

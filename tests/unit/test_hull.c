@@ -25,7 +25,6 @@
 #include "fairway/hull.h"
 #include "ship/hull_internal.h"
 
-#define PI 3.14159265358979323846
 
 Suite *hull_suite(void);
 
@@ -455,7 +454,7 @@ START_TEST(resample_s175)
     ck_assert_double_eq(fw_hull_station_x(r, 0), x0);
     ck_assert_double_eq(fw_hull_station_x(r, 40), x1);
     ck_assert_double_eq_tol(fw_hull_station_x(r, 20), 0.5 * (x0 + x1), 1e-9);
-    ck_assert_double_eq_tol(fw_hull_station_x(r, 1), 0.5 * (x0 + x1) - 0.5 * (x1 - x0) * cos(PI / 40.0), 1e-9);
+    ck_assert_double_eq_tol(fw_hull_station_x(r, 1), 0.5 * (x0 + x1) - 0.5 * (x1 - x0) * cos(FW_PI / 40.0), 1e-9);
     ck_assert_double_eq(fw_hull_max_draft(r), 11.0);
     fw_hydrostatics a = hydro(h, 9.5, 9.55), b = hydro(r, 9.5, 9.55);
     /* the brief's 0.3 %: */

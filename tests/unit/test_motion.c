@@ -11,7 +11,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 #define G 9.81
 
 static const fw_closed_form_ship bulk = {274.0, 32.0, 13.0, 0.8142, G}; /* thesis Table 5.1 */
@@ -34,7 +33,7 @@ static void naive(double w, double U, double mu, double *heave, double *pitch)
 
 START_TEST(closed_form_matches_published_expressions)
 {
-    const double mus[] = {PI, 0.75 * PI, 0.3 * PI, 0.0};
+    const double mus[] = {FW_PI, 0.75 * FW_PI, 0.3 * FW_PI, 0.0};
     const double Us[] = {0.0, 5.0};
     for (size_t m = 0; m < 4; m++)
         for (size_t u = 0; u < 2; u++)
@@ -54,17 +53,17 @@ START_TEST(closed_form_limits)
 {
     fw_closed_form_point p;
     /* long waves: heave -> 1, pitch -> k |cos mu| */
-    for (double mu = 0.0; mu <= PI + 1e-12; mu += PI / 6) {
+    for (double mu = 0.0; mu <= FW_PI + 1e-12; mu += FW_PI / 6) {
         ck_assert_int_eq(fw_closed_form_eval(&bulk, 0.01, 5.0, mu, INFINITY, &p, NULL), FW_OK);
         double k = 0.01 * 0.01 / G;
         ck_assert_double_eq_tol(p.eta * p.f_heave, 1.0, 1e-3);
         ck_assert_double_eq_tol(p.eta * p.g_pitch, k * fabs(cos(mu)), 1e-3 * k);
     }
-    ck_assert_int_eq(fw_closed_form_eval(&bulk, 0.0, 5.0, PI, 20.0, &p, NULL), FW_OK);
+    ck_assert_int_eq(fw_closed_form_eval(&bulk, 0.0, 5.0, FW_PI, 20.0, &p, NULL), FW_OK);
     ck_assert_double_eq_tol(p.eta * p.f_heave, 1.0, 1e-15);
     ck_assert_double_eq(p.eta * p.g_pitch, 0.0);
     /* beam seas: no pitch, finite heave */
-    ck_assert_int_eq(fw_closed_form_eval(&bulk, 0.6, 5.0, 0.5 * PI, INFINITY, &p, NULL), FW_OK);
+    ck_assert_int_eq(fw_closed_form_eval(&bulk, 0.6, 5.0, 0.5 * FW_PI, INFINITY, &p, NULL), FW_OK);
     ck_assert(fabs(p.g_pitch) < 1e-15);
     ck_assert(isfinite(p.f_heave) && p.f_heave > 0.0);
     /* following seas at the frequency where omega_e = 0 (alpha = 0): finite */
@@ -74,13 +73,13 @@ START_TEST(closed_form_limits)
     ck_assert(isfinite(p.eta) && isfinite(p.f_heave) && isfinite(p.g_pitch));
     /* finite depth: deep enough depth equals deep water */
     fw_closed_form_point q;
-    fw_closed_form_eval(&bulk, 0.5, 5.0, PI, 2000.0, &q, NULL);
-    fw_closed_form_eval(&bulk, 0.5, 5.0, PI, INFINITY, &p, NULL);
+    fw_closed_form_eval(&bulk, 0.5, 5.0, FW_PI, 2000.0, &q, NULL);
+    fw_closed_form_eval(&bulk, 0.5, 5.0, FW_PI, INFINITY, &p, NULL);
     ck_assert_double_eq_tol(q.f_heave, p.f_heave, 1e-14);
     fw_error err = {0};
     fw_closed_form_ship bad = bulk;
     bad.beam_m = -1;
-    ck_assert_int_eq(fw_closed_form_eval(&bad, 0.5, 5.0, PI, INFINITY, &p, &err), FW_EINVAL);
+    ck_assert_int_eq(fw_closed_form_eval(&bad, 0.5, 5.0, FW_PI, INFINITY, &p, &err), FW_EINVAL);
     ck_assert_str_eq(err.field, "beam_m");
 }
 END_TEST
@@ -92,7 +91,7 @@ START_TEST(source_phases_and_point_motion)
     ck_assert_ptr_nonnull(src);
     double w[3] = {0.01, 0.4, 0.7};
     fw_complex h[3], p[3], z[3];
-    fw_rao_query head = {5.0, PI, INFINITY}, foll = {5.0, 0.0, INFINITY};
+    fw_rao_query head = {5.0, FW_PI, INFINITY}, foll = {5.0, 0.0, INFINITY};
     ck_assert_int_eq(src->eval(src->ctx, &head, w, 3, h, p, NULL, &err), FW_OK);
     /* long head waves: pitch -> -i k (bow down positive, e^{+i omega t}) */
     ck_assert(p[0].im < 0.0);
@@ -103,12 +102,12 @@ START_TEST(source_phases_and_point_motion)
     ck_assert_int_eq(fw_rao_vertical(src, &head, -137.0, w, 3, z, NULL, &err), FW_OK);
     for (int i = 0; i < 3; i++) {
         fw_closed_form_point c;
-        fw_closed_form_eval(&bulk, w[i], 5.0, PI, INFINITY, &c, NULL);
+        fw_closed_form_eval(&bulk, w[i], 5.0, FW_PI, INFINITY, &c, NULL);
         double want = c.eta * sqrt(c.f_heave * c.f_heave + 137.0 * 137.0 * c.g_pitch * c.g_pitch);
         ck_assert_double_eq_tol(hypot(z[i].re, z[i].im), want, 1e-14 * want);
     }
     /* no clearance: an error naming the depth */
-    fw_rao_query shallow = {5.0, PI, 12.0};
+    fw_rao_query shallow = {5.0, FW_PI, 12.0};
     ck_assert_int_eq(src->eval(src->ctx, &shallow, w, 3, h, p, NULL, &err), FW_EINVAL);
     ck_assert_str_eq(err.field, "depth_m");
     fw_rao_source_free(src);
@@ -141,7 +140,7 @@ START_TEST(response_moments_over_absolute_frequency)
     const double U = 4.0;
     /* head seas: omega_e = omega + a omega^2, a = U/g; m_n = int omega_e^n S(omega) d omega.
      * Independent path: integrate S(omega(we)) / (d we / d omega) we^n over we. */
-    fw_rao_query head = {U, PI, INFINITY};
+    fw_rao_query head = {U, FW_PI, INFINITY};
     fw_transit_tf *tf = fw_transit_tf_new(&src, &head, 0.0, 274.0, w, N, G, NULL);
     ck_assert_ptr_nonnull(tf);
     fw_response r;
@@ -195,11 +194,11 @@ START_TEST(resonance_share_flag)
     enum { N = 300 };
     double w[N];
     for (int i = 0; i < N; i++) w[i] = 0.1 + 2.0 * i / (N - 1.0);
-    fw_rao_query q = {5.14, PI, INFINITY};
+    fw_rao_query q = {5.14, FW_PI, INFINITY};
     fw_transit_tf *tf = fw_transit_tf_new(src, &q, -137.0, 274.0, w, N, G, &err);
     ck_assert_ptr_nonnull(tf);
     /* a sea whose peak sits at lambda = L (k = 2 pi / 274 -> omega = 0.474): mostly resonance band */
-    fw_sea_params sp = {FW_SPECTRUM_JONSWAP, 2.0, 0.0, 2.0 * PI / 0.474, 7.0};
+    fw_sea_params sp = {FW_SPECTRUM_JONSWAP, 2.0, 0.0, 2.0 * FW_PI / 0.474, 7.0};
     fw_spectrum sea;
     fw_spectrum_init(&sea, &sp, NULL);
     fw_response r;

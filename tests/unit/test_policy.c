@@ -13,7 +13,6 @@
 #include "fairway.h"
 #include "fairway/policy.h"
 
-#define PI 3.14159265358979323846
 #define NW 96
 #define ALPHA 3e-5
 
@@ -41,7 +40,7 @@ static fw_transit_case bulk_case(double level)
     c.channel.count = 1;
     c.water_level_m = level;
     c.speed_m_s = 10.0 * FW_KNOT_M_S;
-    c.heading_rad = PI;
+    c.heading_rad = FW_PI;
     return c;
 }
 
@@ -131,7 +130,7 @@ START_TEST(policy_cell_by_hand)
             ck_assert_ptr_eq(cl, &cells[i * 2 + j]);
             ck_assert_double_eq(cl->hs_m, hs[i]);
             ck_assert_double_eq(cl->tz_s, tz[j]);
-            ck_assert_double_eq(cl->heading_rad, PI);
+            ck_assert_double_eq(cl->heading_rad, FW_PI);
             fw_transit_result r;
             fw_segment_result seg;
             fw_closed_form_ship cs = {274.0, 32.0, 13.0, 0.8142, 0.0};
@@ -248,7 +247,7 @@ START_TEST(policy_two_segments_and_headings)
     c.channel.segments = two;
     c.channel.count = 2;
     const double hs[] = {2.0}, tz[] = {9.0, 12.0};
-    const double hd[] = {PI, 0.75 * PI};
+    const double hd[] = {FW_PI, 0.75 * FW_PI};
     fw_policy_grid g = make_grid(hs, 1, tz, 2);
     g.heading_rad = hd;
     g.n_heading = 2;

@@ -9,7 +9,6 @@
 #include "fairway.h"
 #include "psd_scipy_ref.h"
 
-#define PI 3.14159265358979323846
 
 static double record_value(int j)
 {
@@ -41,11 +40,11 @@ static void check_case(fw_window win, size_t seg, double overlap, fw_detrend det
     for (size_t k = 0; k < nf; k++) if (ref_x[k] > peak) peak = ref_x[k];
     for (size_t k = 0; k < nf; k++) {
         /* scipy's density is per Hz; ours per rad/s: S_w = S_f / (2 pi), w = 2 pi f */
-        ck_assert_double_eq_tol(w[k], 2.0 * PI * ref_f[k], 1e-12);
-        ck_assert_double_eq_tol(s[k] * 2.0 * PI, ref_x[k], 1e-10 * peak);
+        ck_assert_double_eq_tol(w[k], 2.0 * FW_PI * ref_f[k], 1e-12);
+        ck_assert_double_eq_tol(s[k] * 2.0 * FW_PI, ref_x[k], 1e-10 * peak);
     }
     ck_assert_int_eq(fw_welch(two, 2, PSD_REF_N, PSD_REF_DT, &o, w, s, &err), FW_OK);
-    for (size_t k = 0; k < nf; k++) ck_assert_double_eq_tol(s[k] * 2.0 * PI, ref_xy[k], 1e-10 * peak);
+    for (size_t k = 0; k < nf; k++) ck_assert_double_eq_tol(s[k] * 2.0 * FW_PI, ref_xy[k], 1e-10 * peak);
     free(w);
     free(s);
 }
@@ -83,7 +82,7 @@ START_TEST(welch_parseval)
         const double *rec[1] = {x};
         const double dt = 0.25;
         ck_assert_int_eq(fw_welch(rec, 1, n, dt, &o, w, s, NULL), FW_OK);
-        double dw = 2.0 * PI / ((double)n * dt), sum = 0.0;
+        double dw = 2.0 * FW_PI / ((double)n * dt), sum = 0.0;
         for (size_t k = 0; k < fw_welch_nfreq(n); k++) sum += s[k] * dw;
         ck_assert_double_eq_tol(sum, ms, 1e-13 * ms);
     }

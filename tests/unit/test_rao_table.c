@@ -12,9 +12,8 @@
 #include "fairway/rao.h"
 #include "fairway/rao_table.h"
 
-#define PI 3.14159265358979323846
 #define KN FW_KNOT_M_S
-#define DEG (PI / 180.0)
+#define DEG (FW_PI / 180.0)
 
 Suite *rao_table_suite(void);
 
@@ -84,7 +83,7 @@ START_TEST(depth_view_maps_depth)
     fw_rao_table *t = fw_rao_table_new(1, 1, 2, 2, &err);
     ck_assert_ptr_nonnull(t);
     t->speed_m_s[0] = 0.0;
-    t->heading_rad[0] = 3.141592653589793;
+    t->heading_rad[0] = FW_PI;
     t->omega_rad_s[0] = 0.5;
     t->omega_rad_s[1] = 1.0;
     t->depth_m[0] = 10.0;
@@ -102,7 +101,7 @@ START_TEST(depth_view_maps_depth)
     double w[2] = {0.5, 1.0};
     fw_complex a[2], b[2], pa[2], pb[2];
     /* 36 m -> 18 m */
-    fw_rao_query q = {0.0, 3.141592653589793, 36.0}, r = q;
+    fw_rao_query q = {0.0, FW_PI, 36.0}, r = q;
     r.depth_m = 18.0;
     ck_assert_int_eq(v->eval(v->ctx, &q, w, 2, a, pa, NULL, &err), FW_OK);
     ck_assert_int_eq(in->eval(in->ctx, &r, w, 2, b, pb, NULL, &err), FW_OK);
@@ -144,10 +143,10 @@ START_TEST(veres_import)
     /* speeds snapped to whole knots: 20 kn is exactly 20 kn */
     for (size_t i = 0; i < 5; i++) ck_assert_double_eq(t->speed_m_s[i], 5.0 * (double)i * KN);
     ck_assert_double_eq(t->heading_rad[0], 0.0);
-    ck_assert_double_eq(t->heading_rad[18], PI);
-    ck_assert_double_eq_tol(t->heading_rad[9], PI / 2, 1e-15);
-    ck_assert_double_eq_tol(t->omega_rad_s[0], 2 * PI / 60, 1e-7);
-    ck_assert_double_eq_tol(t->omega_rad_s[35], 2 * PI / 2, 1e-6);
+    ck_assert_double_eq(t->heading_rad[18], FW_PI);
+    ck_assert_double_eq_tol(t->heading_rad[9], FW_PI / 2, 1e-15);
+    ck_assert_double_eq_tol(t->omega_rad_s[0], 2 * FW_PI / 60, 1e-7);
+    ck_assert_double_eq_tol(t->omega_rad_s[35], 2 * FW_PI / 2, 1e-6);
     /* LCG 84.95 m from AP (input.hyd) = 2.548 m aft of midships */
     ck_assert_double_eq_tol(t->x_ref_m, -(87.5 - 84.95), 5e-3);
     ck_assert_double_eq_tol(t->x_ref_m, -2.54748, 1e-6);
@@ -292,7 +291,7 @@ static fw_rao_table *toy_table(void)
     t->speed_m_s[0] = 0;
     t->speed_m_s[1] = 10 * KN;
     t->heading_rad[0] = 120 * DEG;
-    t->heading_rad[1] = PI;
+    t->heading_rad[1] = FW_PI;
     t->omega_rad_s[0] = 0.4;
     t->omega_rad_s[1] = 0.6;
     t->x_ref_m = -2.5;
@@ -554,7 +553,7 @@ START_TEST(csv_any_order)
     ck_assert(isinf(t->depth_m[1]));
     ck_assert_double_eq(t->x_ref_m, 1.5);
     ck_assert_str_eq(t->ship, "toy");
-    ck_assert_double_eq(t->heading_rad[0], PI);
+    ck_assert_double_eq(t->heading_rad[0], FW_PI);
     fw_complex h = t->heave[fw_rao_table_index(t, 1, 0, 0, 0)];
     ck_assert_double_eq_tol(h.re, 0.9 * cos(-10 * DEG), 1e-15);
     ck_assert_double_eq_tol(h.im, 0.9 * sin(-10 * DEG), 1e-15);

@@ -14,7 +14,6 @@
 #include "fairway/waves.h"
 #include "ship/section2d_internal.h"
 
-#define PI 3.14159265358979323846
 static const double RHO = 1025.0, G = 9.81;
 
 static fw_section2d *rect(double B, double T, size_t np, int no_lid)
@@ -32,7 +31,7 @@ static fw_section2d *semicircle(double R, size_t np, int no_lid)
     enum { NPT = 301 };
     double y[NPT], z[NPT];
     for (int i = 0; i < NPT; i++) {
-        double t = -0.5 * PI + 0.5 * PI * i / (NPT - 1.0);
+        double t = -0.5 * FW_PI + 0.5 * FW_PI * i / (NPT - 1.0);
         y[i] = R * cos(t);
         z[i] = R * sin(t);
     }
@@ -103,7 +102,7 @@ START_TEST(haskind_vs_direct)
 {
     fw_section2d *s = rect(20.0, 10.0, 48, 0);
     const double hs[3] = {INFINITY, 20.0, 13.0};
-    const double betas[2] = {0.5 * PI, 0.75 * PI};
+    const double betas[2] = {0.5 * FW_PI, 0.75 * FW_PI};
     for (int ih = 0; ih < 3; ih++)
         for (int ib = 0; ib < 2; ib++)
             for (double w = 0.3; w < 1.5; w += 0.4) {
@@ -223,9 +222,9 @@ static double complex ursell_S(double K, double r, double th, double complex *dS
     double complex dI;
     double complex Iv = ursell_I(K, y, d, &dI);
     double e = exp(-K * d);
-    double complex S = (-creal(Iv) + PI * e * sin(K * y)) + I * (PI * e * cos(K * y));
-    double complex Sy = (-creal(dI) + PI * K * e * cos(K * y)) + I * (-PI * K * e * sin(K * y));
-    double complex Sd = (-creal(-I * dI) - PI * K * e * sin(K * y)) + I * (-PI * K * e * cos(K * y));
+    double complex S = (-creal(Iv) + FW_PI * e * sin(K * y)) + I * (FW_PI * e * cos(K * y));
+    double complex Sy = (-creal(dI) + FW_PI * K * e * cos(K * y)) + I * (-FW_PI * K * e * sin(K * y));
+    double complex Sd = (-creal(-I * dI) - FW_PI * K * e * sin(K * y)) + I * (-FW_PI * K * e * cos(K * y));
     *dSdr = sin(th) * Sy + cos(th) * Sd;
     return S;
 }
@@ -236,7 +235,7 @@ static void ursell_solve(ursell *u)
     int n = u->M + 1;
     double complex A[NC][13], b[NC];
     for (int i = 0; i < NC; i++) {
-        double th = 0.5 * PI * (i + 0.5) / NC;
+        double th = 0.5 * FW_PI * (i + 0.5) / NC;
         double complex dS;
         ursell_S(u->K, u->R, th, &dS);
         A[i][0] = dS;
@@ -278,7 +277,7 @@ static void ursell_coeffs(const ursell *u, double w, double *a33, double *b33, d
     double complex sum = 0.0;
     for (int j = 0; j < NQ; j++) {
         /* Gauss-Legendre by midpoint-refined composite rule in theta */
-        double th0 = 0.5 * PI * j / NQ, th1 = 0.5 * PI * (j + 1) / NQ;
+        double th0 = 0.5 * FW_PI * j / NQ, th1 = 0.5 * FW_PI * (j + 1) / NQ;
         const double gx[2] = {-0.5773502691896258, 0.5773502691896258};
         for (int q = 0; q < 2; q++) {
             double th = 0.5 * (th0 + th1) + 0.5 * (th1 - th0) * gx[q];
@@ -293,7 +292,7 @@ static void ursell_coeffs(const ursell *u, double w, double *a33, double *b33, d
     sum *= 2.0;
     *a33 = -RHO * creal(sum);
     *b33 = w * RHO * cimag(sum);
-    *amp = u->K * PI * cabs(u->alpha);
+    *amp = u->K * FW_PI * cabs(u->alpha);
 }
 
 START_TEST(semicircle_vs_ursell)
@@ -313,7 +312,7 @@ START_TEST(semicircle_vs_ursell)
         fw_section2d_hydro h48 = solve(s48, w, INFINITY, NULL), h96 = solve(s96, w, INFINITY, NULL);
         /* first-order convergence in 1/N: Richardson 2 x(96) - x(48) */
         double ar = 2.0 * h96.a33 - h48.a33, br = 2.0 * h96.b33 - h48.b33;
-        double m = RHO * PI * R * R / 2.0;
+        double m = RHO * FW_PI * R * R / 2.0;
         ck_assert_msg(fabs(h96.a33 / ua - 1.0) < 0.01 && fabs(ar / ua - 1.0) < 0.003,
                       "KR %g: a33/(rho pi R^2/2) %.4f (96 panels), %.4f (extrapolated), Ursell %.4f",
                       KRs[i], h96.a33 / m, ar / m, ua / m);
@@ -336,7 +335,7 @@ END_TEST
 START_TEST(irregular_frequency_lid)
 {
     const double B = 20.0, T = 10.0;
-    double K1 = (PI / B) / tanh(PI * T / B);
+    double K1 = (FW_PI / B) / tanh(FW_PI * T / B);
     fw_section2d *lid = rect(B, T, 24, 0), *nolid = rect(B, T, 24, 1);
     ck_assert_double_eq_tol(fw_section2d_k_irregular_(nolid), K1, 1e-12 * K1);
     /* cubic Lagrange interpolation to K1 from K/K1 = 0.92, 0.96, 1.04, 1.08 */
@@ -382,7 +381,7 @@ START_TEST(panel_convergence)
     int n = 0;
     y[n] = 0.0; z[n] = -9.5; n++;
     for (int i = 0; i <= 8; i++) {
-        double a = -0.5 * PI + 0.5 * PI * i / 8.0;
+        double a = -0.5 * FW_PI + 0.5 * FW_PI * i / 8.0;
         y[n] = 10.2 + 2.5 * cos(a);
         z[n] = -7.0 + 2.5 * sin(a);
         n++;
@@ -446,7 +445,7 @@ START_TEST(froude_krylov_closed_form)
                               hd.f_fk.im, ref);
             }
     /* long waves */
-    fw_section2d_wave wl = {1e-3, kwave(1e-3, 12.0), PI};
+    fw_section2d_wave wl = {1e-3, kwave(1e-3, 12.0), FW_PI};
     fw_section2d_hydro hl = solve(s, 1e-3, 12.0, &wl);
     ck_assert_double_eq_tol(hl.f_fk.re, RHO * G * B, 1e-4 * RHO * G * B);
     fw_section2d_free(s);
@@ -549,7 +548,7 @@ START_TEST(exponential_integral)
     fw_section2d_e1_(5.0, 0.0, 0, o);
     ck_assert_double_eq_tol(o[0].re, 0.170422176, 1e-9);
     fw_section2d_e1_(-2.0, 0.0, 0, o);
-    ck_assert_double_eq_tol(o[0].im * exp(2.0), -PI, 1e-12);
+    ck_assert_double_eq_tol(o[0].im * exp(2.0), -FW_PI, 1e-12);
 }
 END_TEST
 

@@ -10,7 +10,6 @@
 
 Suite *simulate_suite(void);
 
-static const double PI_ = 3.14159265358979323846;
 
 typedef struct fix {
     fw_channel_segment seg;
@@ -41,7 +40,7 @@ static void fix_init(fix *f, double depth, double draft, double z0, double amp)
     s->transit.channel.count = 1;
     s->transit.speed_m_s = 0.0;
     s->transit.duration_s = 60.0;
-    s->transit.heading_rad = PI_;
+    s->transit.heading_rad = FW_PI;
     s->make = fw_rao_factory_closed_form;
     s->omega = f->omega;
     s->n_omega = 16;
@@ -303,7 +302,7 @@ START_TEST(level_series_tide)
     size_t n = (size_t)((f.s.period_h + f.s.horizon_h) / 0.01) + 2;
     double *z = malloc(n * sizeof *z);
     ck_assert_ptr_nonnull(z);
-    for (size_t i = 0; i < n; i++) z[i] = 2.0 + cos(15.0410686 * PI_ / 180.0 * 0.01 * (double)i);
+    for (size_t i = 0; i < n; i++) z[i] = 2.0 + cos(15.0410686 * FW_PI / 180.0 * 0.01 * (double)i);
     fw_level_series ls = {NULL, z, n, 0.0, 0.01};
     fw_sim_cache *c = NULL, *cs = NULL;
     fw_error e = {0};

@@ -10,7 +10,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 
 /* naive composite Simpson of w^n S(w) on [lo, hi] with m (even) intervals,
  * in log-frequency to resolve the steep low-frequency flank */
@@ -48,8 +47,8 @@ START_TEST(pm_modified_eq_5_38)
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 0), m0, 1e-15);
     ck_assert_double_eq_tol(ref_moment(&s, 0, 0.05, 200.0, 20000), m0, 1e-9);
     /* Tz from the exact moments: 2 pi Tz / (497 pi)^(1/4) (0.045% below Tz) */
-    double tz = 2.0 * PI * sqrt(fw_spectrum_moment_exact(&s, 0) / fw_spectrum_moment_exact(&s, 2));
-    ck_assert_double_eq_tol(tz, 2.0 * PI * 8.0 / pow(497.0 * PI, 0.25), 1e-12);
+    double tz = 2.0 * FW_PI * sqrt(fw_spectrum_moment_exact(&s, 0) / fw_spectrum_moment_exact(&s, 2));
+    ck_assert_double_eq_tol(tz, 2.0 * FW_PI * 8.0 / pow(497.0 * FW_PI, 0.25), 1e-12);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 2), ref_moment(&s, 2, 0.05, 2e4, 40000), 1e-6);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, -1), ref_moment(&s, -1, 0.05, 200.0, 20000), 1e-9);
     ck_assert(isinf(fw_spectrum_moment_exact(&s, 4)));
@@ -74,9 +73,9 @@ START_TEST(pm_modified_sampled_moments)
     ck_assert(fabs(m.m0 / 0.24950 - 1.0) < 1e-3);
     ck_assert(fabs(m.tz_s / 8.0 - 1.0) < 5e-3);
     ck_assert_double_eq_tol(m.hm0_m, 4.0 * sqrt(m.m0), 1e-15);
-    ck_assert_double_eq_tol(m.t01_s, 2.0 * PI * m.m0 / m.m1, 1e-12);
-    ck_assert_double_eq_tol(m.te_s, 2.0 * PI * m.m_1 / m.m0, 1e-12);
-    ck_assert(fabs(m.tp_s - 2.0 * PI / s.wp) < 2.0 * PI / s.wp * 0.03); /* grid spacing */
+    ck_assert_double_eq_tol(m.t01_s, 2.0 * FW_PI * m.m0 / m.m1, 1e-12);
+    ck_assert_double_eq_tol(m.te_s, 2.0 * FW_PI * m.m_1 / m.m0, 1e-12);
+    ck_assert(fabs(m.tp_s - 2.0 * FW_PI / s.wp) < 2.0 * FW_PI / s.wp * 0.03); /* grid spacing */
     /* Simpson on the same grid agrees with the trapezoid rule closely */
     fw_moments ms;
     ck_assert_int_eq(fw_moments_sampled(w, v, N, 1, &ms, NULL), FW_OK);
@@ -89,20 +88,20 @@ START_TEST(bretschneider_closed_forms)
     fw_spectrum s = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 10.0, 0.0);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 0), 9.0 / 16.0, 1e-15);
     ck_assert_double_eq_tol(ref_moment(&s, 0, 0.05, 400.0, 20000), 9.0 / 16.0, 1e-9);
-    ck_assert_double_eq_tol(s.wp, 2.0 * PI / 10.0, 1e-15);
+    ck_assert_double_eq_tol(s.wp, 2.0 * FW_PI / 10.0, 1e-15);
     /* given Tz instead: the spectral moments return that Tz exactly */
     fw_spectrum z = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 7.0, 0.0, 0.0);
-    double tz = 2.0 * PI * sqrt(fw_spectrum_moment_exact(&z, 0) / fw_spectrum_moment_exact(&z, 2));
+    double tz = 2.0 * FW_PI * sqrt(fw_spectrum_moment_exact(&z, 0) / fw_spectrum_moment_exact(&z, 2));
     ck_assert_double_eq_tol(tz, 7.0, 1e-12);
     /* the modified PM of Eq. 5.38 is a Bretschneider shape with its own m0 */
     fw_spectrum p = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 7.0, 0.0, 0.0);
-    fw_spectrum b = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 2.0 * PI / p.wp, 0.0);
+    fw_spectrum b = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 2.0 * FW_PI / p.wp, 0.0);
     for (double w = 0.3; w < 3.0; w += 0.1) {
         double ratio = fw_spectrum_eval(&p, w) / fw_spectrum_eval(&b, w);
         ck_assert_double_eq_tol(ratio, 124.0 / 497.0 * 4.0, 1e-12);
     }
     /* PM-modified given tp_s: the same spectrum as given the equivalent tz_s */
-    fw_spectrum q = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 0.0, 2.0 * PI / p.wp, 0.0);
+    fw_spectrum q = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 0.0, 2.0 * FW_PI / p.wp, 0.0);
     ck_assert_double_eq_tol(q.b, p.b, 1e-14 * p.b);
 }
 END_TEST

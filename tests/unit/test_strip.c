@@ -23,7 +23,6 @@
 
 Suite *strip_suite(void);
 
-#define PI 3.14159265358979323846
 #define NST 21
 
 typedef struct mock {
@@ -37,10 +36,10 @@ static void make_mock(mock *m, double k, double transom)
 {
     for (int i = 0; i < NST; i++) {
         double u = (double)i / (NST - 1);
-        double s = 0.5 * (1.0 - cos(PI * u)); /* clustered at the ends */
+        double s = 0.5 * (1.0 - cos(FW_PI * u)); /* clustered at the ends */
         double x = -80.0 + 150.0 * s;
         m->x[i] = x;
-        double shape = sin(PI * (0.15 + 0.85 * s)); /* > 0 aft, 0 at the bow */
+        double shape = sin(FW_PI * (0.15 + 0.85 * s)); /* > 0 aft, 0 at the bow */
         if (i == NST - 1) shape = 0.0;
         double tr = i == 0 ? transom : 1.0;
         m->bw[i] = 20.0 * shape * tr;
@@ -140,7 +139,7 @@ START_TEST(assembly_matches_naive_stf)
 {
     /* forward speed, head and oblique seas, with a transom: every STF term is live */
     static const double speeds[] = {0.0, 5.0, 7.7};
-    static const double heads[] = {PI, 2.6, PI / 2};
+    static const double heads[] = {FW_PI, 2.6, FW_PI / 2};
     for (int is = 0; is < 3; is++)
         for (int ih = 0; ih < 3; ih++)
             for (double om = 0.3; om < 1.6; om += 0.25) {
@@ -178,7 +177,7 @@ START_TEST(zero_speed_symmetric)
     make_mock(&m, 0.05, 0.4);
     fw_strip_sections s = sections(&m);
     fw_strip_body B = body(&m);
-    fw_strip_wave w = {0.7, 0.05, PI, 0.0, 0.7};
+    fw_strip_wave w = {0.7, 0.05, FW_PI, 0.0, 0.7};
     fw_strip_coefficients co;
     ck_assert_int_eq(fw_strip_assemble(&s, &B, &w, NULL, NULL, &co, NULL), FW_OK);
     ck_assert_double_eq_tol(co.A[0][1], co.A[1][0], 1e-9 * fabs(co.A[0][1]) + 1e-6);
@@ -219,7 +218,7 @@ static void long_wave_case(double kb, double kg, double U, double *heave_err, do
     }
     fw_strip_sections s = sections(&m);
     fw_strip_body B = {1025.0 * 150.0 * 20.0 * 8.0, 40.0, 150.0 * 20.0 * 8.0, kb, kg, 1025.0, 9.81};
-    fw_strip_wave w = {om, k, PI, U, we};
+    fw_strip_wave w = {om, k, FW_PI, U, we};
     fw_complex h3, h5;
     ck_assert_int_eq(fw_strip_assemble(&s, &B, &w, &h3, &h5, NULL, NULL), FW_OK);
     *heave_err = hypot(h3.re - 1.0, h3.im);
@@ -262,7 +261,7 @@ START_TEST(negative_encounter_conjugate)
     }
     fw_strip_sections s = sections(&m), s2 = sections(&m2);
     fw_strip_body B = body(&m);
-    fw_strip_wave w = {1.4, k, 0.3, U, -0.2}, w2 = {1.4, k, PI - 0.3, U, 0.2};
+    fw_strip_wave w = {1.4, k, 0.3, U, -0.2}, w2 = {1.4, k, FW_PI - 0.3, U, 0.2};
     fw_complex a3, a5, b3, b5;
     ck_assert_int_eq(fw_strip_assemble(&s, &B, &w, &a3, &a5, NULL, NULL), FW_OK);
     ck_assert_int_eq(fw_strip_assemble(&s2, &B, &w2, &b3, &b5, NULL, NULL), FW_OK);
@@ -277,7 +276,7 @@ START_TEST(assembly_errors)
     make_mock(&m, 0.1, 1.0);
     fw_strip_sections s = sections(&m);
     fw_strip_body B = body(&m);
-    fw_strip_wave w = {1.0, 0.1, PI, 0.0, 1.0};
+    fw_strip_wave w = {1.0, 0.1, FW_PI, 0.0, 1.0};
     fw_error e = {0};
     B.kyy_m = 0.0;
     ck_assert_int_eq(fw_strip_assemble(&s, &B, &w, NULL, NULL, NULL, &e), FW_EINVAL);
@@ -311,7 +310,7 @@ START_TEST(compute_errors)
 {
     fw_hull *h = box_hull();
     ck_assert_ptr_nonnull(h);
-    double sp[1] = {0.0}, hd[1] = {PI}, om[2] = {0.4, 0.8}, dp[1] = {INFINITY};
+    double sp[1] = {0.0}, hd[1] = {FW_PI}, om[2] = {0.4, 0.8}, dp[1] = {INFINITY};
     fw_strip_grid g = {sp, 1, hd, 1, om, 2, dp, 1};
     fw_strip_ship s;
     fw_rao_table *t = NULL;
@@ -343,7 +342,7 @@ START_TEST(box_long_waves_full_solver)
        pitch/k -> I_L/(I_L + V (KB - KG)) with KG = KB here (vcg = T/2) */
     fw_hull *h = box_hull();
     ck_assert_ptr_nonnull(h);
-    double sp[2] = {0.0, 2.0}, hd[1] = {PI}, om[1] = {0.05}, dp[2] = {30.0, INFINITY};
+    double sp[2] = {0.0, 2.0}, hd[1] = {FW_PI}, om[1] = {0.05}, dp[2] = {30.0, INFINITY};
     fw_strip_grid g = {sp, 2, hd, 1, om, 1, dp, 2};
     fw_strip_ship s;
     fw_strip_ship_init(&s, h, 4.0);
@@ -372,7 +371,7 @@ END_TEST
 START_TEST(factory_caches_per_draft)
 {
     fw_hull *h = box_hull();
-    double sp[1] = {2.0}, hd[1] = {PI}, om[3] = {0.3, 0.6, 0.9}, dp[1] = {INFINITY};
+    double sp[1] = {2.0}, hd[1] = {FW_PI}, om[3] = {0.3, 0.6, 0.9}, dp[1] = {INFINITY};
     fw_strip_grid g = {sp, 1, hd, 1, om, 3, dp, 1};
     fw_strip_ship s;
     fw_strip_ship_init(&s, h, 4.0);
@@ -396,7 +395,7 @@ START_TEST(factory_caches_per_draft)
     ck_assert_uint_eq(fw_strip_factory_computed(f), 2);
     /* the mass followed the draft: displacement at 3 m */
     ck_assert_double_eq_tol(fw_strip_factory_info(f)->mass_kg, 1025.0 * 100.0 * 16.0 * 3.0, 1e-6 * 4.9e6);
-    fw_rao_query q = {2.0, PI, INFINITY};
+    fw_rao_query q = {2.0, FW_PI, INFINITY};
     fw_complex ha[3], hb[3];
     ck_assert_int_eq(a->eval(a->ctx, &q, om, 3, ha, NULL, NULL, &e), FW_OK);
     ck_assert_int_eq(b->eval(b->ctx, &q, om, 3, hb, NULL, NULL, &e), FW_OK);
@@ -444,7 +443,7 @@ END_TEST
 START_TEST(factory_shallow_node_clamped)
 {
     fw_hull *h = box_hull();
-    double sp[1] = {2.0}, hd[1] = {PI}, om[3] = {0.3, 0.6, 0.9}, dp[2] = {4.2, 6.0};
+    double sp[1] = {2.0}, hd[1] = {FW_PI}, om[3] = {0.3, 0.6, 0.9}, dp[2] = {4.2, 6.0};
     fw_strip_grid g = {sp, 1, hd, 1, om, 3, dp, 2};
     fw_strip_ship s;
     fw_strip_ship_init(&s, h, 4.5);
@@ -464,7 +463,7 @@ START_TEST(factory_shallow_node_clamped)
     fw_strip_ship s1 = s;
     fw_rao_table *t = NULL;
     ck_assert_int_eq(fw_strip_compute(&s1, &g1, &t, NULL, NULL, &e), FW_OK);
-    fw_rao_query q = {2.0, PI, 4.2};
+    fw_rao_query q = {2.0, FW_PI, 4.2};
     fw_complex ha[3], pa[3];
     ck_assert_int_eq(a->eval(a->ctx, &q, om, 3, ha, pa, NULL, &e), FW_OK);
     for (size_t i = 0; i < 3; i++) {
@@ -536,7 +535,7 @@ START_TEST(s175_against_veres)
     /* VERES |heave|, |pitch|/k at (0 kn, om) and (15 kn, om) */
     static const double vh[2][3] = {{0.786, 0.439, 0.354}, {0.943, 1.082, 1.096}};
     static const double vp[2][3] = {{0.925, 0.694, 0.630}, {1.114, 1.046, 0.967}};
-    double sp[2] = {0.0, 15.0 * FW_KNOT_M_S}, hd = PI, dp = INFINITY;
+    double sp[2] = {0.0, 15.0 * FW_KNOT_M_S}, hd = FW_PI, dp = INFINITY;
     fw_strip_grid g = {sp, 2, &hd, 1, om, 3, &dp, 1};
     fw_rao_table *t = NULL;
     ck_assert_msg(fw_strip_compute(&s, &g, &t, NULL, NULL, &e) == FW_OK, "%s", e.message);

@@ -9,7 +9,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 
 static fw_spectrum pm(double hs, double tz)
 {
@@ -32,13 +31,13 @@ START_TEST(synth_matches_naive_sum)
         ck_assert_int_eq(fw_synth_gaussian(fw_spectrum_density_cb, &s, n, dt, 0, &g, x, NULL), FW_OK);
         fw_rng h;
         fw_rng_init(&h, 42, 7);
-        double dw = 2.0 * PI / (n * dt);
+        double dw = 2.0 * FW_PI / (n * dt);
         size_t kmax = (n % 2 == 0) ? n / 2 - 1 : n / 2;
         double *a = malloc((kmax + 1) * sizeof *a), *ph = malloc((kmax + 1) * sizeof *ph);
         double var = 0.0;
         for (size_t k = 1; k <= kmax; k++) {
             a[k] = sqrt(2.0 * fw_spectrum_eval(&s, k * dw) * dw);
-            ph[k] = 2.0 * PI * fw_rng_uniform(&h);
+            ph[k] = 2.0 * FW_PI * fw_rng_uniform(&h);
             var += 0.5 * a[k] * a[k];
         }
         double maxerr = 0.0, mean = 0.0, ms = 0.0;
@@ -68,7 +67,7 @@ START_TEST(synth_statistics)
     fw_rng_init(&g, 2026, 0);
     ck_assert_int_eq(fw_synth_gaussian(fw_spectrum_density_cb, &s, n, dt, 1, &g, x, NULL), FW_OK);
     /* moments of the discrete spectrum actually synthesised */
-    double dw = 2.0 * PI / (n * dt), m0 = 0.0, m2 = 0.0;
+    double dw = 2.0 * FW_PI / (n * dt), m0 = 0.0, m2 = 0.0;
     for (size_t k = 1; k < n / 2; k++) {
         double v = fw_spectrum_eval(&s, k * dw) * dw;
         m0 += v;
@@ -84,7 +83,7 @@ START_TEST(synth_statistics)
     /* ~4500 crossings and ~32768 s / (Tz * a few) independent stretches:
      * a 5% band is > 4 standard errors for both */
     ck_assert(fabs(ms / m0 - 1.0) < 0.05);
-    double rate = up / (n * dt), rice = sqrt(m2 / m0) / (2.0 * PI);
+    double rate = up / (n * dt), rice = sqrt(m2 / m0) / (2.0 * FW_PI);
     ck_assert_msg(fabs(rate / rice - 1.0) < 0.05, "rate %g rice %g", rate, rice);
     /* Welch of the record: m0 and Tz within a few percent */
     fw_welch_opts o = fw_welch_defaults();
@@ -96,7 +95,7 @@ START_TEST(synth_statistics)
     fw_moments m;
     ck_assert_int_eq(fw_moments_sampled(w, p, nf, 0, &m, NULL), FW_OK);
     ck_assert(fabs(m.m0 / m0 - 1.0) < 0.05);
-    ck_assert(fabs(m.tz_s / (2.0 * PI * sqrt(m0 / m2)) - 1.0) < 0.03);
+    ck_assert(fabs(m.tz_s / (2.0 * FW_PI * sqrt(m0 / m2)) - 1.0) < 0.03);
     free(x); free(w); free(p);
 }
 END_TEST

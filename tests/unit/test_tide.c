@@ -15,7 +15,6 @@
 
 Suite *tide_suite(void);
 
-static const double PI_ = 3.14159265358979323846;
 
 START_TEST(speeds_and_validation)
 {
@@ -59,9 +58,9 @@ START_TEST(astro_values)
     fw_tide_add(&t, "M2", 0.5, 0.0, NAN, NULL);
     double z;
     ck_assert_int_eq(fw_tide_level(&t, 0.0, &z, NULL), FW_OK);
-    ck_assert_double_eq_tol(z, 2.0 + cos(-30.0 * PI_ / 180.0) + 0.5, 1e-14);
+    ck_assert_double_eq_tol(z, 2.0 + cos(-30.0 * FW_PI / 180.0) + 0.5, 1e-14);
     double th = 1234.5;
-    double want = 2.0 + cos((15.0410686 * th - 30.0) * PI_ / 180.0) + 0.5 * cos(28.9841042 * th * PI_ / 180.0);
+    double want = 2.0 + cos((15.0410686 * th - 30.0) * FW_PI / 180.0) + 0.5 * cos(28.9841042 * th * FW_PI / 180.0);
     ck_assert_double_eq_tol(fw_tide_astro(&t, th), want, 1e-11);
     ck_assert(isnan(fw_tide_astro(NULL, 0.0)));
 }
@@ -74,7 +73,7 @@ START_TEST(single_constituent_closed_form)
     fw_tide_add(&t, "", 1.5, 40.0, 15.0, NULL); /* period 24 h */
     static const double ps[] = {0.01, 0.1, 0.25, 0.5, 0.9, 0.99};
     for (size_t i = 0; i < 6; i++) {
-        double z, want = 2.0 + 1.5 * cos(PI_ * ps[i]), p;
+        double z, want = 2.0 + 1.5 * cos(FW_PI * ps[i]), p;
         ck_assert_int_eq(fw_tide_exceedance_level(&t, ps[i], &z, NULL), FW_OK);
         ck_assert_msg(fabs(z - want) < 2e-5, "p %g: %.8f vs %.8f", ps[i], z, want);
         ck_assert_int_eq(fw_tide_exceedance_prob(&t, want, &p, NULL), FW_OK);
@@ -89,14 +88,14 @@ START_TEST(single_constituent_closed_form)
     fw_level_stats st;
     ck_assert_int_eq(fw_level_stats_compute(z, N, &st, NULL), FW_OK);
     ck_assert_double_eq_tol(st.mean_m, 2.0, 1e-9);
-    ck_assert_double_eq_tol(st.p1_m, 2.0 + 1.5 * cos(0.01 * PI_), 2e-3);
-    ck_assert_double_eq_tol(st.p99_m, 2.0 - 1.5 * cos(0.01 * PI_), 2e-3);
+    ck_assert_double_eq_tol(st.p1_m, 2.0 + 1.5 * cos(0.01 * FW_PI), 2e-3);
+    ck_assert_double_eq_tol(st.p99_m, 2.0 - 1.5 * cos(0.01 * FW_PI), 2e-3);
     ck_assert_double_eq_tol(st.max_m, 3.5, 1e-4);
     ck_assert_double_eq_tol(st.min_m, 0.5, 1e-4);
     ck_assert_double_eq_tol(st.sd_m, 1.5 / sqrt(2.0), 1e-4);
     double l;
     ck_assert_int_eq(fw_level_exceedance(z, N, 0.25, &l, NULL), FW_OK);
-    ck_assert_double_eq_tol(l, 2.0 + 1.5 * cos(0.25 * PI_), 2e-3);
+    ck_assert_double_eq_tol(l, 2.0 + 1.5 * cos(0.25 * FW_PI), 2e-3);
     free(z);
 }
 END_TEST
@@ -191,11 +190,11 @@ START_TEST(campha_calibration)
     }
     /* the single-constituent limit (ratio 0) has the closed form within the residual's effect */
     ck_assert_int_eq(fw_tide_calibrate_k1o1(&TABLE_6_1, 0.0, &res, &t, &info, &e), FW_OK);
-    ck_assert_msg(fabs(t.c[0].amplitude_m - 1.92 / cos(0.01 * PI_)) < 0.01, "A %.6f", t.c[0].amplitude_m);
+    ck_assert_msg(fabs(t.c[0].amplitude_m - 1.92 / cos(0.01 * FW_PI)) < 0.01, "A %.6f", t.c[0].amplitude_m);
     ck_assert_double_eq_tol(info.p1_m, 4.22, 1e-4);
     /* without residual the ratio-0 fit is the closed form exactly */
     ck_assert_int_eq(fw_tide_calibrate_k1o1(&TABLE_6_1, 0.0, NULL, &t, &info, &e), FW_OK);
-    ck_assert_double_eq_tol(t.c[0].amplitude_m, 1.92 / cos(0.01 * PI_), 2e-5);
+    ck_assert_double_eq_tol(t.c[0].amplitude_m, 1.92 / cos(0.01 * FW_PI), 2e-5);
     /* check_stats flags a miss */
     st.p1_m += 0.05;
     fw_tide_check_stats(&st, &TABLE_6_1, 0.01, &chk, NULL);

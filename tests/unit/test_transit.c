@@ -9,7 +9,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 
 static fw_channel_segment segs[2] = {
     {4000.0, 14.5, 200.0, 5.0, 0.0, FW_CHANNEL_AUTO, "outer"},
@@ -29,7 +28,7 @@ static fw_transit_case make_case(void)
     c.channel.count = 2;
     c.water_level_m = 2.3;
     c.speed_m_s = 10.0 * FW_KNOT_M_S;
-    c.heading_rad = PI;
+    c.heading_rad = FW_PI;
     return c;
 }
 
@@ -65,7 +64,7 @@ START_TEST(transit_by_hand)
         ck_assert_double_eq_tol(s[i].clearance_m, kc, 1e-12);
         double dt = total * segs[i].length_m / 7000.0;
         ck_assert_double_eq_tol(s[i].duration_s, dt, 1e-9);
-        fw_rao_query q = {speed, PI, h};
+        fw_rao_query q = {speed, FW_PI, h};
         fw_transit_tf *tf = fw_transit_tf_new(src, &q, -137.0, 274.0, grid, 200, 0.0, NULL);
         fw_response resp;
         fw_response_compute(tf, &sea, &resp, NULL, NULL);

@@ -10,7 +10,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 
 START_TEST(beta_round_trip)
 {
@@ -29,7 +28,7 @@ START_TEST(beta_round_trip)
     /* the printed Eq. 5.28 (T_h^2) would not round-trip: it differs from ours */
     double m0 = 0.09, m2 = 0.045, th = 3600.0, alpha = 1e-4, beta;
     fw_beta_for_alpha(m0, m2, th, alpha, &beta, NULL);
-    double printed = sqrt(m0) * sqrt(-2.0 * log(-log(1.0 - alpha) / (th * th / (2 * PI) * sqrt(m2 / m0))));
+    double printed = sqrt(m0) * sqrt(-2.0 * log(-log(1.0 - alpha) / (th * th / (2 * FW_PI) * sqrt(m2 / m0))));
     ck_assert(fabs(printed - beta) > 0.1 * beta);
     /* a short transit where even zero clearance keeps P below alpha */
     ck_assert_int_eq(fw_beta_for_alpha(0.09, 0.045, 1.0, 0.5, &beta, NULL), FW_OK);
@@ -72,7 +71,7 @@ END_TEST
 START_TEST(extreme_rayleigh)
 {
     /* m2^2 = m0 m4: eps = 0; with m0 = 1, m2 = m4 = 1: n = th / 2pi maxima, all positive */
-    double th = 2.0 * PI * 5000.0, alpha = 1e-3;
+    double th = 2.0 * FW_PI * 5000.0, alpha = 1e-3;
     fw_extreme x;
     ck_assert_int_eq(fw_extreme_value(1.0, 1.0, 1.0, th, alpha, &x, NULL), FW_OK);
     ck_assert_double_eq_tol(x.eps, 0.0, 1e-12);
@@ -130,7 +129,7 @@ START_TEST(simulation_matches_rice_poisson)
     const int R = 4;
     double *x = malloc(n * sizeof *x);
     /* moments of the discrete spectrum synthesised */
-    double dw = 2 * PI / (n * dt), m0 = 0, m2 = 0;
+    double dw = 2 * FW_PI / (n * dt), m0 = 0, m2 = 0;
     for (size_t k = 1; k < n / 2; k++) {
         double v = cut_density(k * dw, &s) * dw;
         m0 += v;

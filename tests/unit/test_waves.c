@@ -7,7 +7,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 
 /* Reference root of x tanh x = y by 200 bisections in long double. */
 static long double ref_kd(long double y)
@@ -57,8 +56,8 @@ START_TEST(wave_number_limits)
     double y = 0.001 * 0.001 * 10.0 / g;
     ck_assert_double_eq_tol(k, 0.001 / sqrt(g * 10.0) * (1.0 + y / 6.0), 1e-12 * k);
     /* T = 10 s in d = 20 m, against the long-double bisection */
-    ck_assert_int_eq(fw_wave_number(2.0 * PI / 10.0, 20.0, g, &k, &err), FW_OK);
-    double kr = (double)(ref_kd((long double)(pow(2.0 * PI / 10.0, 2) * 20.0 / g)) / 20.0L);
+    ck_assert_int_eq(fw_wave_number(2.0 * FW_PI / 10.0, 20.0, g, &k, &err), FW_OK);
+    double kr = (double)(ref_kd((long double)(pow(2.0 * FW_PI / 10.0, 2) * 20.0 / g)) / 20.0L);
     ck_assert_double_eq_tol(k, kr, 4e-16 * kr);
     ck_assert_int_eq(fw_wave_number(0.0, 10.0, g, &k, &err), FW_OK);
     ck_assert_double_eq(k, 0.0);
@@ -93,9 +92,9 @@ END_TEST
 START_TEST(encounter_headings)
 {
     const double w = 0.6, k = w * w / 9.81, V = 5.0;
-    ck_assert_double_eq_tol(fw_encounter_omega(w, k, V, PI), w + k * V, 1e-15); /* head seas */
+    ck_assert_double_eq_tol(fw_encounter_omega(w, k, V, FW_PI), w + k * V, 1e-15); /* head seas */
     ck_assert_double_eq_tol(fw_encounter_omega(w, k, V, 0.0), w - k * V, 1e-15); /* following */
-    ck_assert_double_eq_tol(fw_encounter_omega(w, k, V, 0.5 * PI), w, 1e-15);  /* beam */
+    ck_assert_double_eq_tol(fw_encounter_omega(w, k, V, 0.5 * FW_PI), w, 1e-15);  /* beam */
     /* following seas, ship faster than the waves' phase speed: negative */
     ck_assert(fw_encounter_omega(1.5, 1.5 * 1.5 / 9.81, 8.0, 0.0) < 0.0);
 }

@@ -53,6 +53,11 @@ void fw_error_clear(fw_error *err);
 /* Library version, "MAJOR.MINOR.PATCH". */
 const char *fw_version(void);
 
+/* pi, the one constant of the code base (degrees: x * FW_PI / 180.0). */
+#ifndef FW_PI
+#define FW_PI 3.14159265358979323846
+#endif
+
 #define FW_VERSION_MAJOR 0
 #define FW_VERSION_MINOR 1
 #define FW_VERSION_PATCH 0
