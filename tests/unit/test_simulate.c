@@ -46,7 +46,7 @@ static void fix_init(fix *f, double depth, double draft, double z0, double amp)
     s->n_omega = 16;
     s->alpha = 3e-5;
     s->tide = &f->tide;
-    s->period_h = 360.0 * 24.0;
+    s->period_h = FW_SIM_YEAR_DAYS * 24.0;
     s->ships = 20.0;
     s->horizon_h = 48.0;
     s->others_heading_deg = NAN;

@@ -54,6 +54,10 @@
 #include "fairway/tide.h"
 #include "fairway/transit.h"
 
+/* The year of the simulation: 360 days (thesis Ch. 6: the traffic of a "year" and the yearly costs
+ * are counted over 360 days; docs/simulation.md). A period of one year is FW_SIM_YEAR_DAYS x 24 h. */
+#define FW_SIM_YEAR_DAYS 360.0
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -72,7 +76,7 @@ typedef struct fw_sim_scenario {
     fw_climate_mode climate_mode;
     double persistence_h;      /* 0 = one sea state per departure (thesis); > 0 = correlation time */
     double others_heading_deg; /* heading for a direction class with no angle; NaN = 180 (head seas) */
-    double period_h;           /* simulated period, > 0 (thesis: 360 x 24) */
+    double period_h;           /* simulated period, > 0 (thesis: FW_SIM_YEAR_DAYS x 24) */
     double ships;              /* expected departures in the period (Eq. 6.1-6.3: rate ships/period_h), > 0 */
     double wait_step_h;        /* dt_w; 0 = 0.25 h */
     double horizon_h;          /* planning horizon, >= the transit duration */
