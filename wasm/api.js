@@ -50,14 +50,6 @@
         return typeof v === 'number' ? v : Number(v);
     }
 
-    /* As the CLI: fold a heading into 0..180 degrees (port/starboard symmetry). */
-    function wrapHeading(deg) {
-        var h = deg % 360.0;
-        if (h < 0.0) h += 360.0;
-        if (h > 180.0) h = 360.0 - h;
-        return h;
-    }
-
     function create(M) {
         var layoutIn = M._fwb_transit_in_count(), layoutOut = M._fwb_transit_out_count();
         if (layoutIn !== IN.length || layoutOut !== OUT.length || M._fwb_moments_count() !== MOMENTS.length ||
@@ -144,7 +136,7 @@
                 return badInput('segments', 'the channel needs 1..1000 segments, got ' + segs.length);
             var speed = opts.speed_m_s !== undefined ? num(opts.speed_m_s, NaN) : num(opts.speed_kn, NaN) * KNOT_M_S;
             var heading = opts.heading_rad !== undefined ? num(opts.heading_rad, NaN)
-                : wrapHeading(num(opts.heading_deg, NaN)) * Math.PI / 180.0;
+                : M._fwb_heading_fold_deg(num(opts.heading_deg, NaN)) * Math.PI / 180.0; /* as the CLI */
             var n = num(g.n, NaN);
             if (!(Number.isInteger(n) && n >= 2 && n <= 1000000))
                 return badInput('omega_rad_s.n', 'the frequency grid needs a whole number 2..1000000 of points, got ' + g.n);
@@ -274,6 +266,8 @@
             transit: transit,
             raoTable: raoTable,
             guideline: guideline,
+            /* A wave heading [deg] folded to [0, 180] (port/starboard symmetry), as the CLI folds it. */
+            headingFoldDeg: function (deg) { return M._fwb_heading_fold_deg(num(deg, NaN)); },
             /* Free the error record; the object is unusable afterwards. */
             dispose: function () { if (err) M._fwb_error_free(err); err = 0; }
         };

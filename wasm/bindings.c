@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "fairway/guidelines.h"
+#include "fairway/rao.h"
 #include "fairway/rao_closed.h"
 #include "fairway/rao_table.h"
 #include "fairway/spectrum.h"
@@ -92,6 +93,14 @@ static int check_grid(double lo, double hi, int n, fw_error *err)
         return fw_error_set(err, FW_EINVAL, "omega_rad_s.max", "must be finite and greater than omega_rad_s.min (%g), got %g",
                             lo, hi);
     return FW_OK;
+}
+
+/* A wave heading [deg] folded to [0, 180] by port/starboard symmetry (fw_heading_fold_deg,
+ * fairway/rao.h); NaN stays NaN. */
+FWB_API double fwb_heading_fold_deg(double deg);
+double fwb_heading_fold_deg(double deg)
+{
+    return fw_heading_fold_deg(deg);
 }
 
 /* ---- (1) spectrum ---------------------------------------------------------- */

@@ -132,14 +132,6 @@ static int parse_channel(const char *file, const cJSON *root, transit_case *c)
     return 0;
 }
 
-static double wrap_heading(double deg)
-{
-    double h = fmod(deg, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h > 180.0) h = 360.0 - h; /* port/starboard symmetry */
-    return h;
-}
-
 
 static int load_table(const char *file, const char *where, const char *path, const char *kind, fw_rao_table **out)
 {
@@ -442,8 +434,8 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
             rc = EXIT_USAGE;
         }
         if (!rc) {
-            if (have_rel) c->heading_deg = wrap_heading(rel);
-            else if (have_from) c->heading_deg = wrap_heading(from + 180.0 - course);
+            if (have_rel) c->heading_deg = fw_heading_fold_deg(rel);
+            else if (have_from) c->heading_deg = fw_heading_fold_deg(from + 180.0 - course);
             else {
                 c->heading_deg = 180.0;
                 transit_case_warn(c, "no wave heading given (sea.heading_deg or sea.direction_deg): head seas assumed");

@@ -1,8 +1,16 @@
-/* The transfer-function interface: release and vertical motion at a hull point. */
+/* The transfer-function interface: the heading fold, release and vertical motion at a hull point. */
 #include "fairway/rao.h"
 
 #include <math.h>
 #include <stdlib.h>
+
+double fw_heading_fold_deg(double deg)
+{
+    double h = fmod(deg, 360.0);
+    if (h < 0.0) h += 360.0;
+    if (h > 180.0) h = 360.0 - h; /* port/starboard symmetry */
+    return h;
+}
 
 void fw_rao_source_free(fw_rao_source *src)
 {

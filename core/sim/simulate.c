@@ -118,14 +118,6 @@ void fw_sim_stat_compute(const double *x, size_t n, fw_sim_stat *out)
     out->ci95 = fw_sim_student_t(0.975, (double)(n - 1)) * out->sd / sqrt((double)n);
 }
 
-static double fold_heading_deg(double deg)
-{
-    double h = fmod(deg, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h > 180.0) h = 360.0 - h; /* port/starboard symmetry */
-    return h;
-}
-
 void fw_sim_cache_free(fw_sim_cache *c)
 {
     if (!c) return;
@@ -466,7 +458,7 @@ static size_t heading_class(fw_sim_cache *c, const fw_seastate *sea)
     if (isnan(c->head_rad[k])) {
         double deg = isnan(sea->angle_deg) ? (isnan(c->s->others_heading_deg) ? 180.0 : c->s->others_heading_deg)
                                            : sea->angle_deg;
-        c->head_rad[k] = fold_heading_deg(deg) * FW_PI / 180.0;
+        c->head_rad[k] = fw_heading_fold_deg(deg) * FW_PI / 180.0;
     }
     return k;
 }

@@ -214,12 +214,33 @@ START_TEST(resonance_share_flag)
 }
 END_TEST
 
+/* The port/starboard fold of a wave heading to [0, 180] deg (fairway/rao.h). */
+START_TEST(heading_fold_limits)
+{
+    ck_assert(fw_heading_fold_deg(0.0) == 0.0);
+    ck_assert(fw_heading_fold_deg(180.0) == 180.0);
+    ck_assert(fw_heading_fold_deg(190.0) == 170.0);
+    ck_assert(fw_heading_fold_deg(-30.0) == 30.0);
+    ck_assert(fw_heading_fold_deg(360.0) == 0.0);
+    ck_assert(fw_heading_fold_deg(540.0) == 180.0);
+    ck_assert(fw_heading_fold_deg(-180.0) == 180.0);
+    ck_assert(fw_heading_fold_deg(90.5) == 90.5);
+    ck_assert(fw_heading_fold_deg(-721.0) == 1.0);
+    /* the arithmetic of the fold: 360 - fmod(x, 360) for the upper half */
+    ck_assert(fw_heading_fold_deg(200.1) == 360.0 - fmod(200.1, 360.0));
+    ck_assert(isnan(fw_heading_fold_deg(NAN)));
+    ck_assert(isnan(fw_heading_fold_deg(INFINITY)));
+    ck_assert(isnan(fw_heading_fold_deg(-INFINITY)));
+}
+END_TEST
+
 Suite *motion_suite(void);
 Suite *motion_suite(void)
 {
     Suite *s = suite_create("motion");
     TCase *tc = tcase_create("closed-form");
     tcase_add_test(tc, closed_form_matches_published_expressions);
+    tcase_add_test(tc, heading_fold_limits);
     tcase_add_test(tc, closed_form_limits);
     tcase_add_test(tc, source_phases_and_point_motion);
     tcase_add_test(tc, response_moments_over_absolute_frequency);

@@ -359,3 +359,11 @@ test('transit with a strip-theory table (fairway.raoTable) matches fairway ukc w
         fs.rmSync(dir, { recursive: true, force: true });
     }
 });
+
+test('heading fold: fw_heading_fold_deg through the module, as the CLI folds', async () => {
+    const f = await fairway();
+    const cases = [[0, 0], [180, 180], [190, 170], [-30, 30], [360, 0], [540, 180], [-721, 1]];
+    for (const [deg, want] of cases) assert.equal(f.headingFoldDeg(deg), want, `fold(${deg})`);
+    assert.ok(Number.isNaN(f.headingFoldDeg(NaN)));
+    assert.ok(Number.isNaN(f.headingFoldDeg(undefined)));
+});

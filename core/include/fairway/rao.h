@@ -41,6 +41,11 @@ typedef struct fw_rao_query {
 
 typedef struct fw_rao_source fw_rao_source;
 
+/* A wave heading relative to the ship [deg], any real number, folded to [0, 180] by the
+ * port/starboard symmetry of the response: h = fmod(deg, 360), + 360 if negative, 360 - h if
+ * above 180 (190 -> 170, -30 -> 30, 360 -> 0, 540 -> 180). NaN and +-infinity give NaN. */
+double fw_heading_fold_deg(double deg);
+
 /* Evaluate heave and pitch at n absolute frequencies omega (strictly
  * increasing, > 0). Either output may be NULL. A query outside the source's
  * range of speed, heading or depth is FW_EDOMAIN naming "speed_kn",
