@@ -566,7 +566,7 @@ int fwb_guideline_count(void)
  * ship (lpp, beam, draft, speed in knots) in an outer (0) or inner (1) channel
  * at significant wave height hs_m, with the default guideline tables: the same
  * figures as `fairway policy` (pianc_depth_ratio, usace_allowance_m / hs_m),
- * from fw_gl_depth (docs/guidelines.md, docs/policy.md). out[FWB_GL_N];
+ * from fw_gl_depth_figures (docs/guidelines.md, docs/policy.md). out[FWB_GL_N];
  * a NaN figure is written as -1. */
 FWB_API int fwb_guideline_depth(double lpp_m, double beam_m, double draft_m, double speed_kn, int channel_type,
                                 double hs_m, double *out, fw_error *err);
@@ -578,30 +578,9 @@ int fwb_guideline_depth(double lpp_m, double beam_m, double draft_m, double spee
     if (channel_type != 0 && channel_type != 1)
         return fw_error_set(err, FW_EINVAL, "channel_type", "expected 0 (outer) or 1 (inner), got %d", channel_type);
     if (!(hs_m > 0.0) || !isfinite(hs_m)) return fw_error_set(err, FW_EINVAL, "hs_m", "must be > 0 m, got %g", hs_m);
-    fw_gl_case gc;
-    fw_gl_case_init(&gc);
-    gc.ship.length_m = lpp_m;
-    gc.ship.beam_m = beam_m;
-    gc.ship.draft_m = draft_m;
-    gc.ship.speed_kn = speed_kn > 0.0 ? speed_kn : 1.0; /* as fw_policy_compute: the depth rules do not use it */
-    gc.channel.type = channel_type ? FW_GL_INNER : FW_GL_OUTER;
-    gc.env.cross_wind_kn = 0.0;
-    gc.env.hs_m = hs_m;
-    gc.depth.squat_m = 0.0;
-    gc.depth.wave_response_m = 0.0;
-    gc.depth.usace_other_m = 0.0;
-    fw_gl_result *r = malloc(sizeof *r);
-    if (!r) return fw_error_set(err, FW_ENOMEM, "", "out of memory");
     double pianc = NAN, usace = NAN;
-    int rc = fw_gl_depth(NULL, &gc, FW_GL_PIANC1997, r, err);
-    if (rc == FW_OK) {
-        pianc = r->has_lumped ? r->lumped_ratio : NAN;
-        rc = fw_gl_depth(NULL, &gc, FW_GL_USACE, r, err);
-    }
-    if (rc == FW_OK)
-        for (size_t i = 0; i < r->nitems; i++)
-            if (strcmp(r->items[i].key, "waves") == 0) usace = r->items[i].value_m / hs_m;
-    free(r);
+    int rc = fw_gl_depth_figures(NULL, lpp_m, beam_m, draft_m, speed_kn, channel_type ? FW_GL_INNER : FW_GL_OUTER, hs_m,
+                                 &pianc, &usace, err);
     if (rc != FW_OK) return rc;
     out[FWB_GL_PIANC_DEPTH_RATIO] = isfinite(pianc) ? pianc : -1.0;
     out[FWB_GL_USACE_FACTOR] = isfinite(usace) ? usace : -1.0;

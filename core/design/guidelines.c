@@ -1221,3 +1221,35 @@ int fw_gl_depth(const fw_gl_tables *t, const fw_gl_case *c, fw_gl_method method,
     }
     return FW_EINVAL;
 }
+
+int fw_gl_depth_figures(const fw_gl_tables *t, double lpp_m, double beam_m, double draft_m, double speed_kn,
+                        int channel_type, double hs_m, double *pianc_ratio, double *usace_factor, fw_error *err)
+{
+    if (!pianc_ratio || !usace_factor) return fw_error_set(err, FW_EINVAL, NULL, "no result");
+    *pianc_ratio = NAN;
+    *usace_factor = NAN;
+    fw_gl_case gc;
+    fw_gl_case_init(&gc);
+    gc.ship.length_m = lpp_m;
+    gc.ship.beam_m = beam_m;
+    gc.ship.draft_m = draft_m;
+    gc.ship.speed_kn = speed_kn > 0.0 ? speed_kn : 1.0;
+    gc.channel.type = channel_type;
+    gc.env.cross_wind_kn = 0.0;
+    gc.env.hs_m = hs_m;
+    gc.depth.squat_m = 0.0;
+    gc.depth.wave_response_m = 0.0;
+    gc.depth.usace_other_m = 0.0;
+    fw_gl_result *r = malloc(sizeof *r);
+    if (!r) return fw_error_set(err, FW_ENOMEM, NULL, "guidelines: out of memory");
+    int rc = fw_gl_depth(t, &gc, FW_GL_PIANC1997, r, err);
+    if (rc == FW_OK) {
+        *pianc_ratio = r->has_lumped ? r->lumped_ratio : NAN;
+        rc = fw_gl_depth(t, &gc, FW_GL_USACE, r, err);
+    }
+    if (rc == FW_OK)
+        for (size_t i = 0; i < r->nitems; i++)
+            if (strcmp(r->items[i].key, "waves") == 0) *usace_factor = r->items[i].value_m / hs_m;
+    free(r);
+    return rc;
+}

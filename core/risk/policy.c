@@ -262,37 +262,13 @@ static int draft_trial(void *v, double x, trial *o, fw_error *err)
 
 /* ------------------------------------------------------------ guidelines */
 
-/* PIANC lumped ratio and USACE wave factor for one Hs, from fw_gl_depth. */
+/* PIANC lumped ratio and USACE wave factor for one Hs (fw_gl_depth_figures, which takes a speed that
+ * is not > 0 as 1 kn). */
 static int guideline_figures(const fw_transit_case *c, const fw_policy_grid *g, double hs, double *pianc,
                              double *usace_f, fw_error *err)
 {
-    fw_gl_case gc;
-    fw_gl_case_init(&gc);
-    gc.ship.length_m = c->ship.lpp_m;
-    gc.ship.beam_m = c->ship.beam_m;
-    gc.ship.draft_m = c->ship.draft_m;
-    /* the depth rules do not use the speed, but the case check needs a positive one */
-    gc.ship.speed_kn = c->speed_m_s > 0.0 ? c->speed_m_s / FW_KNOT_M_S : 1.0;
-    gc.channel.type = g->channel_type;
-    gc.env.cross_wind_kn = 0.0;
-    gc.env.hs_m = hs;
-    gc.depth.squat_m = 0.0;
-    gc.depth.wave_response_m = 0.0;
-    gc.depth.usace_other_m = 0.0;
-    fw_gl_result *r = malloc(sizeof *r);
-    if (!r) return fw_error_set(err, FW_ENOMEM, NULL, "policy: out of memory");
-    int rc = fw_gl_depth(g->tables, &gc, FW_GL_PIANC1997, r, err);
-    if (rc == FW_OK) {
-        *pianc = r->has_lumped ? r->lumped_ratio : NAN;
-        rc = fw_gl_depth(g->tables, &gc, FW_GL_USACE, r, err);
-    }
-    if (rc == FW_OK) {
-        *usace_f = NAN;
-        for (size_t i = 0; i < r->nitems; i++)
-            if (strcmp(r->items[i].key, "waves") == 0) *usace_f = r->items[i].value_m / hs;
-    }
-    free(r);
-    return rc;
+    return fw_gl_depth_figures(g->tables, c->ship.lpp_m, c->ship.beam_m, c->ship.draft_m,
+                               c->speed_m_s / FW_KNOT_M_S, g->channel_type, hs, pianc, usace_f, err);
 }
 
 /* ------------------------------------------------------------ the table */

@@ -312,6 +312,46 @@ START_TEST(table_2_5_mombasa)
 }
 END_TEST
 
+/* fw_gl_depth_figures: the PIANC lumped ratio (1.5 outer Hs > 1 m, 1.3 outer Hs <= 1 m, 1.1 inner)
+ * and the USACE wave factor (1.2 Hs for a deep draft) of the entrance policy, equal to fw_gl_depth on
+ * the same case with no wind, squat, wave response or other allowance; a speed <= 0 is taken as 1 kn. */
+START_TEST(depth_figures_policy)
+{
+    fw_error e = {0};
+    double p = 0.0, u = 0.0;
+    ck_assert_int_eq(fw_gl_depth_figures(NULL, 294.0, 32.2, 13.5, 8.0, FW_GL_OUTER, 1.5, &p, &u, &e), FW_OK);
+    ck_assert_double_eq(p, 1.5);
+    ck_assert_double_eq_tol(u, 1.2, 1e-15);
+    ck_assert_int_eq(fw_gl_depth_figures(NULL, 294.0, 32.2, 13.5, 0.0, FW_GL_OUTER, 0.8, &p, &u, &e), FW_OK);
+    ck_assert_double_eq(p, 1.3);
+    ck_assert_int_eq(fw_gl_depth_figures(NULL, 294.0, 32.2, 13.5, NAN, FW_GL_INNER, 0.8, &p, &u, &e), FW_OK);
+    ck_assert_double_eq(p, 1.1);
+    /* the same figures as fw_gl_depth on the case it builds */
+    fw_gl_case c;
+    fw_gl_case_init(&c);
+    c.ship.length_m = 294.0;
+    c.ship.beam_m = 32.2;
+    c.ship.draft_m = 13.5;
+    c.ship.speed_kn = 1.0;
+    c.channel.type = FW_GL_OUTER;
+    c.env.cross_wind_kn = 0.0;
+    c.env.hs_m = 2.5;
+    c.depth.squat_m = 0.0;
+    c.depth.wave_response_m = 0.0;
+    c.depth.usace_other_m = 0.0;
+    fw_gl_result r;
+    ck_assert_int_eq(fw_gl_depth_figures(NULL, 294.0, 32.2, 13.5, -3.0, FW_GL_OUTER, 2.5, &p, &u, &e), FW_OK);
+    ck_assert_int_eq(fw_gl_depth(NULL, &c, FW_GL_PIANC1997, &r, &e), FW_OK);
+    ck_assert_double_eq(p, r.lumped_ratio);
+    ck_assert_int_eq(fw_gl_depth(NULL, &c, FW_GL_USACE, &r, &e), FW_OK);
+    ck_assert_double_eq(u, item(&r, "waves")->value_m / 2.5);
+    /* errors are those of fw_gl_depth, the outputs stay NaN */
+    ck_assert_int_eq(fw_gl_depth_figures(NULL, -1.0, 32.2, 13.5, 8.0, FW_GL_OUTER, 1.5, &p, &u, &e), FW_EINVAL);
+    ck_assert(isnan(p) && isnan(u));
+    ck_assert_int_eq(fw_gl_depth_figures(NULL, 294.0, 32.2, 13.5, 8.0, FW_GL_OUTER, 1.5, NULL, &u, &e), FW_EINVAL);
+}
+END_TEST
+
 /* Eq. 2.5 with Tables A.4-A.6 and Eq. A.1 for the Mombasa outer channel, by hand:
  *   Z1 = 0.05 T = 0.675 (mixed soil); Z0 = (32.2/2) sin 4 deg - Z1 = 1.123107 - 0.675
  *   H3% = 1.5 sqrt(ln(1/0.03)/2) = 1.98617; Table A.5: row 250 between 1.5 (0) and
@@ -621,6 +661,7 @@ Suite *guidelines_suite(void)
     tcase_add_test(tc, table_2_6_barbers_point);
     tcase_add_test(tc, vietnam_width_hand);
     tcase_add_test(tc, table_2_5_mombasa);
+    tcase_add_test(tc, depth_figures_policy);
     tcase_add_test(tc, vietnam_depth_hand);
     tcase_add_test(tc, pianc_class_limits);
     tcase_add_test(tc, pianc_two_way);

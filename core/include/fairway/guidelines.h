@@ -268,6 +268,17 @@ int fw_gl_width(const fw_gl_tables *t, const fw_gl_case *c, fw_gl_method method,
 int fw_gl_depth(const fw_gl_tables *t, const fw_gl_case *c, fw_gl_method method,
                 fw_gl_result *out, fw_error *err);
 
+/* The two depth figures of the guidelines that the entrance policy reports beside its own rule
+ * (docs/policy.md): the PIANC 1997 lumped depth/draft ratio (1.1 / 1.3 / 1.5 by Hs; NaN if the table
+ * gives none) and the USACE wave allowance divided by Hs (1.2, 0.5 for a shallow draft; NaN if none),
+ * both from fw_gl_depth, for a ship (lpp, beam, draft [m]; speed [kn]: the depth rules do not use it,
+ * a speed that is not > 0 is taken as 1 kn for the case check) in a channel of `channel_type`
+ * (FW_GL_OUTER, FW_GL_INNER) at significant wave height hs_m [m], with no wind, squat, wave response
+ * or other USACE allowance. `t` may be NULL for the default tables. FW_OK, or the error of
+ * fw_gl_depth (FW_ENOMEM); both outputs are NaN until set. */
+int fw_gl_depth_figures(const fw_gl_tables *t, double lpp_m, double beam_m, double draft_m, double speed_kn,
+                        int channel_type, double hs_m, double *pianc_ratio, double *usace_factor, fw_error *err);
+
 /* Validate the parts of `c` common to all methods (positive dimensions and
  * speed, draft not larger than the channel depth, classes in range, ...). */
 int fw_gl_case_check(const fw_gl_case *c, fw_error *err);
