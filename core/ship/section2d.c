@@ -4,7 +4,9 @@
  * interior-waterline lid against irregular frequencies.
  *
  * The method, the Green functions and every formula used here are written
- * out in docs/strip_section.md.
+ * out in docs/strip_section.md. This file holds the panels (fw_section2d_new)
+ * and the solver; the exponential integral is in section2d_e1.c, the Green
+ * function in section2d_green.c (shared internals: section2d_internal.h).
  *
  *   phi(p) = sum_j sigma_j int_{panel j + mirror} G(p, q) dl_q
  *   body rows:  pi sigma_i + sum_j sigma_j int dG/dn_p dl = n3_i   (n into the fluid)
@@ -29,21 +31,11 @@
 #include "fairway/waves.h"
 #include "section2d_internal.h"
 
-#define S2D_EULER 0.57721566490153286061
-
 #define NG 2            /* Gauss points per panel for the regular part of G */
 #define NGX 4           /* Gauss points per panel for excitation / far field */
-#define NJ_MAX 96       /* nodes of the k-integral J */
-#ifndef JNPI
-#define JNPI 6          /* Gauss points per sub-interval of the k-integral J (even) */
-#endif
-#define NM_MAX 40       /* evanescent modes of the series */
-#define SERIES_Y 0.5    /* series for |Y| >= SERIES_Y * h */
 #define DEFAULT_PANELS 24
 #define LID_FRAC 0.9    /* the lid covers |y| <= LID_FRAC b/2 (clear of the waterline corner) */
 #define MAX_PANELS 2000
-
-typedef double complex cplx;
 
 typedef struct panel {
     double y1, z1, y2, z2; /* end points (starboard) */
@@ -64,45 +56,6 @@ struct fw_section2d {
 };
 
 /* ------------------------------------------------------------------ utils */
-
-static fw_complex from_c(cplx z)
-{
-    fw_complex r;
-    r.re = creal(z);
-    r.im = cimag(z);
-    return r;
-}
-
-/* P_n(t) by the three-term recurrence, and P_n'(t). */
-static double legendre(int n, double t, double *dp)
-{
-    double p0 = 1.0, p1 = t;
-    for (int k = 2; k <= n; k++) {
-        double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-    }
-    *dp = n * (t * p1 - p0) / (t * t - 1.0);
-    return p1;
-}
-
-/* Gauss-Legendre nodes/weights on [-1, 1] by Newton on P_n. */
-static void gauss_legendre(int n, double *x, double *w)
-{
-    for (int i = 0; i < (n + 1) / 2; i++) {
-        double t = cos(FW_PI * (i + 0.75) / (n + 0.5));
-        double dp = 1.0;
-        for (int it = 0; it < 100; it++) {
-            double dt = legendre(n, t, &dp) / dp;
-            t -= dt;
-            if (fabs(dt) < 1e-16) break;
-        }
-        legendre(n, t, &dp); /* the derivative at the converged node, for the weight */
-        x[i] = -t;
-        x[n - 1 - i] = t;
-        w[i] = w[n - 1 - i] = 2.0 / ((1.0 - t * t) * dp * dp);
-    }
-}
 
 /* int ln|p - q| dl_q over the straight segment (y1,z1)-(y2,z2) and its
  * gradient in p (grad = int (p - q)/|p - q|^2 dl). For p on the segment the
@@ -127,452 +80,6 @@ static void log_panel(double py, double pz, double y1, double z1, double y2, dou
     *gz = dxi * tz + th * nz;
 }
 
-/* f = e^w E1(w) and g = e^w E1(w) + ln w, for Im w >= 0 (principal branch,
- * w on the negative real axis taken from above), w != 0: the power series of
- * E1 + ln w for |w| <= 20 (no cancellation in the second quadrant, ~1e-9
- * relative at worst on the imaginary axis), else the asymptotic series
- * truncated at its smallest term (error ~ e^{-|w|}, below 1e-8). */
-static double cabs2(cplx z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
-
-static void expint_e1(cplx w, cplx *f, cplx *g)
-{
-    double aw2 = cabs2(w);
-    cplx lw = 0.5 * log(aw2) + I * carg(w);
-    if (aw2 <= 20.0 * 20.0) {
-        /* E1(w) + ln w = -gamma - sum_{n>=1} (-w)^n / (n n!) */
-        double aw = sqrt(aw2);
-        cplx t = 1.0, s = 0.0;
-        for (int n = 1; n < 200; n++) {
-            t *= -w / (double)n;
-            cplx d = t / (double)n;
-            s += d;
-            if (n > aw && cabs2(d) <= 1e-34 * (cabs2(s) + 1e-300)) break;
-        }
-        cplx e = -S2D_EULER - s; /* E1 + ln w (entire) */
-        cplx ew = cexp(w);
-        cplx em1 = aw2 < 1e-10 ? w * (1.0 + 0.5 * w) : ew - 1.0;
-        *f = ew * (e - lw);
-        *g = ew * e - em1 * lw;
-    } else {
-        /* asymptotic e^w E1(w) ~ sum (-1)^n n! / w^{n+1}, |arg w| <= pi */
-        cplx iw = 1.0 / w;
-        cplx t = iw, s = t;
-        double last = cabs2(t);
-        for (int n = 1; n < 60; n++) {
-            cplx tn = t * (-(double)n) * iw;
-            double a = cabs2(tn);
-            if (a > last) break;
-            t = tn;
-            s += t;
-            last = a;
-            if (a < 1e-34 * cabs2(s)) break;
-        }
-        *f = s;
-        *g = s + lw;
-    }
-}
-
-/* Power-series coefficients 1/(n n!), n = 1..24, of E1(w) + ln w + gamma. */
-static const double E1_SER[24] = {
-    1, 0.25, 0.055555555555555552, 0.010416666666666666, 0.0016666666666666668,
-    0.00023148148148148149, 2.834467120181406e-05, 3.1001984126984127e-06,
-    3.0619243582206544e-07, 2.7557319223985891e-08, 2.27746439867652e-09,
-    1.7397297489890083e-10, 1.2353110643708935e-11, 8.1933897126640886e-13,
-    5.0981091545465446e-14, 2.9871733327421158e-15, 1.6537983849091297e-16,
-    8.6773372047701253e-18, 4.326650129802279e-19, 2.0551588116560825e-20,
-    9.3204481254244102e-22, 4.0439960874775335e-23, 1.6818131176655147e-24,
-    6.7155732129004933e-26};
-
-/* Per-solve lattice of Taylor expansions of f = e^w E1(w) for 2.5 < |w| <= 16
- * (nodes w0 = -ix H + i iy H, filled on first use): f' = f - 1/w gives the
- * coefficients c_n = c_{n-1}/n - (-1)^{n-1}/(n w0^n), and g = f + ln w has
- * g' = f, so g(w) = g(w0) + sum c_n d^{n+1}/(n+1), d = w - w0 (|d| <= 0.36,
- * |d/w0| <= 0.17: 19 terms for 1e-15). */
-#define E1_H 0.5
-#define E1_NT 18
-#define E1_DIM 34
-
-typedef struct e1tab {
-    unsigned char *done; /* E1_DIM^2: 0 = not yet, else the number of Taylor terms used */
-    cplx *c;             /* E1_DIM^2 x (E1_NT + 1) */
-    cplx *g0;            /* E1_DIM^2 */
-} e1tab;
-
-static void e1_small(cplx w, double aw2, cplx *f, cplx *g)
-{
-    int N = aw2 <= 0.0625 ? 10 : aw2 <= 0.25 ? 12 : aw2 <= 1.0 ? 15 : aw2 <= 2.25 ? 19 : 24;
-    /* Horner in x = -w with real arithmetic (no complex-multiply NaN checks) */
-    double xr = -creal(w), xi = -cimag(w), pr = E1_SER[N - 1], pim = 0.0;
-    for (int n = N - 1; n >= 1; n--) {
-        double tr = pr * xr - pim * xi;
-        pim = pr * xi + pim * xr;
-        pr = tr + E1_SER[n - 1];
-    }
-    cplx e = (-S2D_EULER - (pr * xr - pim * xi)) - I * (pr * xi + pim * xr); /* E1 + ln w */
-    cplx lw = 0.5 * log(aw2) + I * carg(w);
-    double er = exp(creal(w)), si = sin(cimag(w)), co = cos(cimag(w));
-    cplx ew = er * co + I * (er * si);
-    cplx em1 = aw2 < 1e-6 ? w * (1.0 + w * (0.5 + w / 6.0)) : ew - 1.0;
-    *f = ew * (e - lw);
-    *g = ew * e - em1 * lw;
-}
-
-static void e1_fast(e1tab *t, cplx w, cplx *f, cplx *g)
-{
-    double aw2 = cabs2(w);
-    if (aw2 <= 6.25) {
-        e1_small(w, aw2, f, g);
-        return;
-    }
-    if (t && t->c && aw2 <= 256.0 && creal(w) <= 0.0 && cimag(w) >= 0.0) {
-        int ix = (int)lround(-creal(w) / E1_H), iy = (int)lround(cimag(w) / E1_H);
-        if (ix < E1_DIM && iy < E1_DIM) {
-            size_t id = (size_t)ix * E1_DIM + (size_t)iy;
-            cplx w0 = -ix * E1_H + I * (iy * E1_H);
-            cplx *c = t->c + id * (E1_NT + 1);
-            if (!t->done[id]) {
-                cplx f0, g0;
-                expint_e1(w0, &f0, &g0);
-                c[0] = f0;
-                cplx iw = 1.0 / w0, pw = iw;
-                double sg = 1.0;
-                for (int n = 1; n <= E1_NT; n++) {
-                    c[n] = (c[n - 1] - sg * pw) / (double)n;
-                    pw *= iw;
-                    sg = -sg;
-                }
-                t->g0[id] = g0;
-                /* terms for (|d|max / |w0|)^(N+1) < 1e-16, |d|max = H / sqrt 2 */
-                double rho = 0.5 * sqrt(2.0) * E1_H / cabs(w0);
-                int nt = (int)ceil(-36.84 / log(rho)) - 1;
-                t->done[id] = (unsigned char)(nt < 6 ? 6 : nt > E1_NT ? E1_NT : nt);
-            }
-            int nt = t->done[id];
-            double dr = creal(w) - creal(w0), di = cimag(w) - cimag(w0);
-            double fr = creal(c[nt]), fi = cimag(c[nt]);
-            double gr = fr / (nt + 1), gi = fi / (nt + 1);
-            for (int n = nt - 1; n >= 0; n--) {
-                double cr = creal(c[n]), ci = cimag(c[n]), inv = 1.0 / (n + 1);
-                double tf = fr * dr - fi * di + cr;
-                fi = fr * di + fi * dr + ci;
-                fr = tf;
-                double tg = gr * dr - gi * di + cr * inv;
-                gi = gr * di + gi * dr + ci * inv;
-                gr = tg;
-            }
-            *f = fr + I * fi;
-            *g = t->g0[id] + ((gr * dr - gi * di) + I * (gr * di + gi * dr));
-            return;
-        }
-    }
-    expint_e1(w, f, g);
-}
-
-/* --------------------------------------------------------- solve context */
-
-typedef struct gctx {
-    double K, h, k0;
-    int deep;
-    double lnK, lnh;
-    double D0;       /* 1 - e^{-4 k0 h} + 4 k0 h e^{-2 k0 h} (deep: 1) */
-    double E2k0;     /* e^{-2 k0 h} */
-    /* J = PV int_0^L [ -dF e^{kv} cos kY - F (S - e^{kv}) cos kY - e^{-kh}/k ] dk */
-    int nj;
-    double jk[NJ_MAX], jw[NJ_MAX], jF[NJ_MAX], jdF[NJ_MAX], jeh[NJ_MAX];
-    double jiK[NJ_MAX], ji0[NJ_MAX];
-    int pole;
-    double R0, lnLK, lnL0;
-    /* series */
-    int nm;
-    double km[NM_MAX], cm[NM_MAX], dk[NM_MAX];
-    double pih; /* pi / h */
-} gctx;
-
-/* Per-point data. The k-node arrays (A = e^{kz}, B = e^{-k(z+2h)}, cos ky,
- * sin ky) are set for panel midpoints only, the mode arrays (cos, sin of
- * k_m (z + h)) wherever the series may be used. */
-typedef struct gpt {
-    double y, z;
-    double aK, cK, sK; /* e^{Kz}, cos Ky, sin Ky */
-    double A0, B0, c0, s0; /* e^{k0 z}, e^{-k0 (z+2h)}, cos k0 y, sin k0 y */
-    const double *A, *B, *cy, *sy;
-    const double *cm, *sm;
-} gpt;
-
-/* Roots k_m h in ((m - 1/2) pi, m pi) of x tan x = -Kh (x sin x + Kh cos x = 0). */
-static double evanescent_root(int m, double Kh)
-{
-    double lo = (m - 0.5) * FW_PI, hi = m * FW_PI;
-    double x = hi - Kh / (m * FW_PI);
-    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-    for (int it = 0; it < 100; it++) {
-        double f = x * sin(x) + Kh * cos(x);
-        /* f(lo) has the sign of sin(lo) ((-1)^{m-1}), f(hi) of Kh cos(hi) ((-1)^m) */
-        double flo_sign = (m % 2 == 1) ? 1.0 : -1.0;
-        if (f * flo_sign > 0.0) lo = x; else hi = x;
-        double df = sin(x) + x * cos(x) - Kh * sin(x);
-        double xn = x - f / df;
-        if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-        if (fabs(xn - x) < 1e-15 * x) { x = xn; break; }
-        x = xn;
-    }
-    return x;
-}
-
-static void ctx_init(gctx *c, double K, double h)
-{
-    memset(c, 0, sizeof *c);
-    c->K = K;
-    c->h = h;
-    c->lnK = log(K);
-    c->deep = !isfinite(h);
-    if (c->deep) {
-        c->k0 = K;
-        c->D0 = 1.0;
-        return;
-    }
-    c->lnh = log(h);
-    double k0 = fw_dispersion_kd(K * h) / h;
-    c->k0 = k0;
-    double e2 = exp(-2.0 * k0 * h);
-    c->E2k0 = e2;
-    c->D0 = -expm1(-4.0 * k0 * h) + 4.0 * k0 * h * e2;
-
-    /* nodes of J on [0, L]: [0, s] with s = min(2 k0, 1/h) (the k0 pole in its
-     * middle when k0 h < 1/2), then intervals doubling up to 2/h (the k0-scale
-     * structure of the shallow-water integrand), then [2/h, 5/h, 9/h, 16/h];
-     * JNPI (even) Gauss points in each */
-    double s = fmin(2.0 * k0, 1.0 / h);
-    double brk[24];
-    int nb = 0;
-    brk[nb++] = 0.0;
-    brk[nb++] = s;
-    while (brk[nb - 1] < 1.0 / h && nb < 16) {
-        double nx = fmin(2.0 * brk[nb - 1], 2.0 / h);
-        brk[nb++] = nx;
-    }
-    if (brk[nb - 1] < 2.0 / h) brk[nb++] = 2.0 / h;
-    brk[nb++] = 5.0 / h;
-    brk[nb++] = 9.0 / h;
-    brk[nb++] = 16.0 / h;
-    int nj = 0;
-    double gxj[JNPI], gwj[JNPI];
-    gauss_legendre(JNPI, gxj, gwj);
-    for (int iv = 0; iv + 1 < nb && nj + JNPI <= NJ_MAX; iv++) {
-        double hm = 0.5 * (brk[iv + 1] - brk[iv]), cm = 0.5 * (brk[iv + 1] + brk[iv]);
-        for (int i = 0; i < JNPI; i++) {
-            c->jk[nj] = cm + hm * gxj[i];
-            c->jw[nj] = hm * gwj[i];
-            nj++;
-        }
-    }
-    double L = brk[nb - 1];
-    c->nj = nj;
-    c->pole = (k0 * h <= 12.0);
-    for (int i = 0; i < nj; i++) {
-        double k = c->jk[i];
-        double E2 = exp(-2.0 * k * h);
-        double Dt = (k - K) - (k + K) * E2;
-        c->jF[i] = (k + K) / (k * Dt);
-        c->jdF[i] = (k + K) * (k + K) * E2 / (k * (k - K) * Dt);
-        c->jeh[i] = exp(-k * h) / k;
-        c->jiK[i] = c->pole ? 1.0 / (k - K) : 0.0;
-        c->ji0[i] = c->pole ? 1.0 / (k - k0) : 0.0;
-    }
-    if (c->pole) {
-        double Dp = -expm1(-2.0 * k0 * h) + 2.0 * h * (k0 + K) * e2;
-        c->R0 = (k0 + K) / (k0 * Dp);
-        c->lnLK = log((L - K) / K);
-        c->lnL0 = log((L - k0) / k0);
-    }
-
-    /* evanescent modes: enough for e^{-k_m 0.5 h} < 1e-12 */
-    int nm = 0;
-    c->pih = FW_PI / h;
-    for (int m = 1; m <= NM_MAX; m++) {
-        double x = evanescent_root(m, K * h);
-        double km = x / h;
-        double Nm = 0.5 * h * (1.0 + sin(2.0 * x) / (2.0 * x));
-        c->km[nm] = km;
-        c->cm[nm] = FW_PI / (km * Nm);
-        c->dk[nm] = nm ? km - c->km[nm - 1] - c->pih : 0.0;
-        nm++;
-        if ((m - 0.5) * FW_PI * SERIES_Y > 28.0) break;
-    }
-    c->nm = nm;
-}
-
-/* jb: 4 nj doubles for the k-node arrays (or NULL); sb: 2 nm doubles for the
- * mode arrays (or NULL). */
-static void pt_init(const gctx *c, gpt *p, double y, double z, double *jb, double *sb)
-{
-    memset(p, 0, sizeof *p);
-    p->y = y;
-    p->z = z;
-    double K = c->K, k0 = c->k0;
-    p->aK = exp(K * z);
-    p->cK = cos(K * y);
-    p->sK = sin(K * y);
-    if (c->deep) return;
-    double h = c->h;
-    p->A0 = exp(k0 * z);
-    p->B0 = exp(-k0 * (z + 2.0 * h));
-    p->c0 = cos(k0 * y);
-    p->s0 = sin(k0 * y);
-    if (jb) {
-        int nj = c->nj;
-        double *A = jb, *B = jb + nj, *cy = jb + 2 * nj, *sy = jb + 3 * nj;
-        for (int i = 0; i < nj; i++) {
-            double k = c->jk[i];
-            A[i] = exp(k * z);
-            B[i] = exp(-k * (z + 2.0 * h));
-            cy[i] = cos(k * y);
-            sy[i] = sin(k * y);
-        }
-        p->A = A;
-        p->B = B;
-        p->cy = cy;
-        p->sy = sy;
-    }
-    if (sb) {
-        double *cm = sb, *sm = sb + c->nm;
-        for (int m = 0; m < c->nm; m++) {
-            double a = c->km[m] * (z + h);
-            cm[m] = cos(a);
-            sm[m] = sin(a);
-        }
-        p->cm = cm;
-        p->sm = sm;
-    }
-}
-
-/* The regular part of G except J: deep water everything but ln r + ln r1;
- * finite depth everything but ln r + ln r1 + ln r2 and J. Field p, source q
- * mirrored by sg (eta -> sg eta); out = G, dG/dy, dG/dz at p. */
-static void green_e1part(const gctx *c, e1tab *tab, const gpt *p, const gpt *q, double sg,
-                         cplx out[3])
-{
-    double K = c->K;
-    double Y = p->y - sg * q->y, aY = fabs(Y), sY = Y >= 0.0 ? 1.0 : -1.0;
-    double v = p->z + q->z;
-    cplx w = K * v + I * (K * aY);
-    cplx f, g;
-    e1_fast(tab, w, &f, &g);
-    double ev = p->aK * q->aK; /* e^{Kv} */
-    double cKY = p->cK * q->cK + sg * p->sK * q->sK;
-    double sKY = p->sK * q->cK - sg * p->cK * q->sK;
-    double sKaY = sY * sKY; /* sin K|Y| */
-    double G = -2.0 * creal(g) + 2.0 * c->lnK + 2.0 * FW_PI * ev * sKaY;
-    double Gy = 2.0 * K * sY * cimag(f) + 2.0 * FW_PI * K * ev * cKY * sY;
-    double Gz = -2.0 * K * creal(f) + 2.0 * FW_PI * K * ev * sKaY;
-    if (c->deep) {
-        out[0] = G + I * (2.0 * FW_PI * ev * cKY);
-        out[1] = Gy + I * (-2.0 * FW_PI * K * ev * sKY);
-        out[2] = Gz + I * (2.0 * FW_PI * K * ev * cKY);
-        return;
-    }
-    double k0 = c->k0;
-    /* imaginary part: 2 pi E0(z) E0(zeta) / D0 cos k0 Y */
-    double Cp = p->A0 + p->B0, Cq = q->A0 + q->B0;
-    double c0Y = p->c0 * q->c0 + sg * p->s0 * q->s0;
-    double s0Y = p->s0 * q->c0 - sg * p->c0 * q->s0;
-    double im = 2.0 * FW_PI / c->D0;
-    out[0] = (G - c->lnh) + I * (im * Cp * Cq * c0Y);
-    out[1] = Gy + I * (-im * Cp * Cq * k0 * s0Y);
-    out[2] = Gz + I * (im * k0 * (p->A0 - p->B0) * Cq * c0Y);
-}
-
-/* J (finite depth; real), its gradient at p and its zeta-derivative (at q);
- * p and q need the k-node arrays. out = J, dJ/dy, dJ/dz, dJ/dzeta. J is
- * symmetric in p and q (reciprocity), and dJ/deta = -sg dJ/dy. */
-static void green_j(const gctx *c, const gpt *p, const gpt *q, double sg, double out[4])
-{
-    double K = c->K, k0 = c->k0;
-    double J = 0.0, Jy = 0.0, Jz = 0.0, Jq = 0.0;
-    double cK = 0, cKz = 0, cKy = 0, c0 = 0, c0z = 0, c0y = 0, c0q = 0;
-    if (c->pole) {
-        double ev = p->aK * q->aK;
-        double cKY = p->cK * q->cK + sg * p->sK * q->sK;
-        double sKY = p->sK * q->cK - sg * p->cK * q->sK;
-        double Cp = p->A0 + p->B0, Cq = q->A0 + q->B0;
-        double c0Y = p->c0 * q->c0 + sg * p->s0 * q->s0;
-        double s0Y = p->s0 * q->c0 - sg * p->c0 * q->s0;
-        cK = 2.0 * ev * cKY;
-        cKz = K * cK;
-        cKy = -2.0 * K * ev * sKY;
-        c0 = -c->R0 * Cp * Cq * c0Y;
-        c0z = -c->R0 * k0 * (p->A0 - p->B0) * Cq * c0Y;
-        c0q = -c->R0 * k0 * Cp * (q->A0 - q->B0) * c0Y;
-        c0y = c->R0 * k0 * Cp * Cq * s0Y;
-    }
-    const double *pA = p->A, *pB = p->B, *pc = p->cy, *ps = p->sy;
-    const double *qA = q->A, *qB = q->B, *qc = q->cy, *qs = q->sy;
-    for (int i = 0; i < c->nj; i++) {
-        double k = c->jk[i];
-        double Ap = pA[i], Bp = pB[i], Aq = qA[i], Bq = qB[i];
-        double Cq2 = Aq + Bq;
-        double X = Ap * Aq, Z = Ap * Bq + Bp * Cq2;
-        double Zz = k * (Ap * Bq - Bp * Cq2);       /* dZ/dz */
-        double Zq = k * (Bp * (Aq - Bq) - Ap * Bq); /* dZ/dzeta */
-        double ck = pc[i] * qc[i] + sg * ps[i] * qs[i];
-        double sk = ps[i] * qc[i] - sg * pc[i] * qs[i];
-        double dF = c->jdF[i], F = c->jF[i];
-        double a = dF * X + F * Z;
-        double iK = c->jiK[i], i0 = c->ji0[i], w = c->jw[i];
-        J += w * (-a * ck - c->jeh[i] - cK * iK - c0 * i0);
-        Jz += w * (-(dF * k * X + F * Zz) * ck - cKz * iK - c0z * i0);
-        Jq += w * (-(dF * k * X + F * Zq) * ck - cKz * iK - c0q * i0);
-        Jy += w * (a * k * sk - cKy * iK - c0y * i0);
-    }
-    if (c->pole) {
-        J += cK * c->lnLK + c0 * c->lnL0;
-        Jz += cKz * c->lnLK + c0z * c->lnL0;
-        Jq += cKz * c->lnLK + c0q * c->lnL0;
-        Jy += cKy * c->lnLK + c0y * c->lnL0;
-    }
-    out[0] = J;
-    out[1] = Jy;
-    out[2] = Jz;
-    out[3] = Jq;
-}
-
-/* Full G by John's eigenfunction series (finite depth, |Y| > 0); p needs the
- * mode arrays cm, sm, q the array cm. e^{-k_m |Y|} by recurrence:
- * k_m = k_{m-1} + pi/h + dk_m with dk_m small for m >= 4 (Taylor). */
-static void green_series(const gctx *c, const gpt *p, const gpt *q, double sg, cplx out[3])
-{
-    double Y = p->y - sg * q->y, aY = fabs(Y), sY = Y >= 0.0 ? 1.0 : -1.0;
-    double k0 = c->k0;
-    double Cp = p->A0 + p->B0, Cq = q->A0 + q->B0;
-    double amp = 2.0 * FW_PI / c->D0;
-    double ek = k0 * aY;
-    cplx e = cos(ek) - I * sin(ek);
-    cplx G = I * amp * Cp * Cq * e;
-    cplx Gy = (-I * k0 * sY) * G;
-    cplx Gz = I * amp * k0 * (p->A0 - p->B0) * Cq * e;
-    double sr = 0.0, sry = 0.0, srz = 0.0;
-    double qh = exp(-c->pih * aY), ex = 0.0;
-    for (int m = 0; m < c->nm; m++) {
-        if (m < 3) {
-            ex = exp(-c->km[m] * aY);
-        } else {
-            double x = c->dk[m] * aY;
-            double t = fabs(x) < 0.5
-                           ? 1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x / 120.0))))
-                           : exp(-x);
-            ex *= qh * t;
-        }
-        double t = c->cm[m] * q->cm[m] * ex;
-        sr += t * p->cm[m];
-        sry += t * p->cm[m] * c->km[m];
-        srz += t * p->sm[m] * c->km[m];
-        if (ex < 1e-9) break;
-    }
-    out[0] = G - sr;
-    out[1] = Gy + sY * sry;
-    out[2] = Gz + srz;
-}
-
 /* ------------------------------------------------------------ section new */
 
 static int seg_cross(double ay, double az, double by, double bz, double cy, double cz, double dy,
@@ -590,7 +97,7 @@ static int seg_cross(double ay, double az, double by, double bz, double cy, doub
 static void panel_finish(panel *pp, double y1, double z1, double y2, double z2)
 {
     double gx[NG], gwt[NG];
-    gauss_legendre(NG, gx, gwt);
+    s2d_gauss_legendre(NG, gx, gwt);
     pp->y1 = y1;
     pp->z1 = z1;
     pp->y2 = y2;
@@ -609,62 +116,43 @@ static void panel_finish(panel *pp, double y1, double z1, double y2, double z2)
     }
 }
 
-fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
-                               const fw_section2d_opts *opts, fw_error *err)
+/* The offsets are a starboard half contour: finite, y >= 0, at or below the waterline z = 0,
+ * from the centre plane (y[0] = 0) to the waterline (z[n-1] = 0), each to 1e-9 of the largest
+ * coordinate (`scale`, returned with the tolerance `tol`). */
+static int check_offsets(const double *y, const double *z, size_t n, double *scale_out, double *tol_out,
+                         fw_error *err)
 {
-    if (!y || !z) {
-        fw_error_set(err, FW_EINVAL, "section", "section: NULL offsets");
-        return NULL;
-    }
-    if (n < 2) {
-        fw_error_set(err, FW_EINVAL, "section", "section needs >= 2 contour points, got %zu", n);
-        return NULL;
-    }
-    size_t np_req = opts && opts->n_panels ? opts->n_panels : DEFAULT_PANELS;
-    int no_lid = opts ? (opts->no_lid != 0) : 0;
-    if (np_req < 2 || np_req > MAX_PANELS) {
-        fw_error_set(err, FW_EINVAL, "n_panels", "n_panels must be in [2, %d], got %zu",
-                     MAX_PANELS, np_req);
-        return NULL;
-    }
     double scale = 0.0;
     for (size_t i = 0; i < n; i++) {
-        if (!isfinite(y[i]) || !isfinite(z[i])) {
-            fw_error_set(err, FW_EINVAL, "section", "section point %zu is not finite", i);
-            return NULL;
-        }
+        if (!isfinite(y[i]) || !isfinite(z[i]))
+            return fw_error_set(err, FW_EINVAL, "section", "section point %zu is not finite", i);
         scale = fmax(scale, fmax(fabs(y[i]), fabs(z[i])));
     }
     double tol = 1e-9 * scale;
     for (size_t i = 0; i < n; i++) {
-        if (y[i] < -tol) {
-            fw_error_set(err, FW_EINVAL, "section",
-                         "section point %zu has y = %g < 0 (give the starboard half)", i, y[i]);
-            return NULL;
-        }
-        if (z[i] > tol) {
-            fw_error_set(err, FW_EINVAL, "section",
-                         "section point %zu has z = %g above the waterline z = 0", i, z[i]);
-            return NULL;
-        }
+        if (y[i] < -tol)
+            return fw_error_set(err, FW_EINVAL, "section",
+                                "section point %zu has y = %g < 0 (give the starboard half)", i, y[i]);
+        if (z[i] > tol)
+            return fw_error_set(err, FW_EINVAL, "section",
+                                "section point %zu has z = %g above the waterline z = 0", i, z[i]);
     }
-    if (fabs(y[0]) > tol) {
-        fw_error_set(err, FW_EINVAL, "section",
-                     "section must start on the centre plane (y = 0), got y = %g", y[0]);
-        return NULL;
-    }
-    if (fabs(z[n - 1]) > tol) {
-        fw_error_set(err, FW_EINVAL, "section",
-                     "section must end on the waterline (z = 0), got z = %g", z[n - 1]);
-        return NULL;
-    }
-    /* cleaned copy without repeated points */
-    double *cy = malloc(2 * n * sizeof *cy);
-    if (!cy) {
-        fw_error_set(err, FW_ENOMEM, NULL, "section: out of memory");
-        return NULL;
-    }
-    double *cz = cy + n;
+    if (fabs(y[0]) > tol)
+        return fw_error_set(err, FW_EINVAL, "section",
+                            "section must start on the centre plane (y = 0), got y = %g", y[0]);
+    if (fabs(z[n - 1]) > tol)
+        return fw_error_set(err, FW_EINVAL, "section",
+                            "section must end on the waterline (z = 0), got z = %g", z[n - 1]);
+    *scale_out = scale;
+    *tol_out = tol;
+    return FW_OK;
+}
+
+/* The cleaned contour cy, cz (room for n points each): clamped to y >= 0, z <= 0, the ends put on
+ * the centre plane and the waterline, without repeated points (closer than tol). Returns its
+ * number of points. */
+static size_t clean_contour(const double *y, const double *z, size_t n, double tol, double *cy, double *cz)
+{
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
         double yi = fmax(y[i], 0.0), zi = fmin(z[i], 0.0);
@@ -688,6 +176,14 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
         memmove(cz, cz + skip, (m - skip) * sizeof *cz);
         m -= skip;
     }
+    return m;
+}
+
+/* Draft, half area and contour length of the cleaned contour; FW_EINVAL for a contour of zero
+ * area or one that crosses itself. */
+static int contour_measures(const double *cy, const double *cz, size_t m, double tol, double scale,
+                            double *draft_out, double *ahalf_out, double *ltot_out, fw_error *err)
+{
     double draft = 0.0, ahalf = 0.0, ltot = 0.0;
     for (size_t i = 0; i < m; i++) draft = fmax(draft, -cz[i]);
     for (size_t i = 0; i + 1 < m; i++) {
@@ -695,31 +191,27 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
         ltot += hypot(cy[i + 1] - cy[i], cz[i + 1] - cz[i]);
     }
     double hb_last = m ? cy[m - 1] : 0.0;
-    if (m < 2 || !(draft > tol) || !(hb_last > tol) || !(ahalf > 1e-12 * scale * scale)) {
-        free(cy);
-        fw_error_set(err, FW_EINVAL, "section",
-                     "section has zero area (draft %g m, half breadth %g m)", draft, hb_last);
-        return NULL;
-    }
+    if (m < 2 || !(draft > tol) || !(hb_last > tol) || !(ahalf > 1e-12 * scale * scale))
+        return fw_error_set(err, FW_EINVAL, "section",
+                            "section has zero area (draft %g m, half breadth %g m)", draft, hb_last);
     for (size_t i = 0; i + 1 < m; i++)
         for (size_t j = i + 2; j + 1 < m; j++)
-            if (seg_cross(cy[i], cz[i], cy[i + 1], cz[i + 1], cy[j], cz[j], cy[j + 1], cz[j + 1])) {
-                free(cy);
-                fw_error_set(err, FW_EINVAL, "section",
-                             "section contour crosses itself (segments %zu and %zu)", i, j);
-                return NULL;
-            }
+            if (seg_cross(cy[i], cz[i], cy[i + 1], cz[i + 1], cy[j], cz[j], cy[j + 1], cz[j + 1]))
+                return fw_error_set(err, FW_EINVAL, "section",
+                                    "section contour crosses itself (segments %zu and %zu)", i, j);
+    *draft_out = draft;
+    *ahalf_out = ahalf;
+    *ltot_out = ltot;
+    return FW_OK;
+}
 
-    /* break points: ends and corners (turn > 15 deg) */
-    size_t *bp = malloc(m * sizeof *bp);
-    size_t *cnt = malloc(m * sizeof *cnt);
-    double *plen = malloc(m * sizeof *plen);
-    fw_section2d *s = calloc(1, sizeof *s);
-    if (!bp || !cnt || !plen || !s) {
-        free(bp); free(cnt); free(plen); free(s); free(cy);
-        fw_error_set(err, FW_ENOMEM, NULL, "section: out of memory");
-        return NULL;
-    }
+/* The pieces between break points (the ends and every corner turning by more than 15 deg) and
+ * their panel counts: np_req panels shared in proportion to the arc length (at least one a
+ * piece), the rest to the pieces with the longest panels. bp, cnt, plen: room for m each; sets
+ * *npiece, returns the number of body panels. */
+static size_t panel_counts(const double *cy, const double *cz, size_t m, size_t np_req, double ltot, size_t *bp,
+                           size_t *cnt, double *plen, size_t *npiece_out)
+{
     size_t nb = 0;
     bp[nb++] = 0;
     for (size_t i = 1; i + 1 < m; i++) {
@@ -745,26 +237,14 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
         cnt[best]++;
         total++;
     }
-    size_t np = total;
-    double hb = cy[m - 1];
-    size_t nl = 0;
-    if (!no_lid) {
-        nl = (size_t)ceil(0.5 * (double)np * LID_FRAC * hb / ltot);
-        if (nl < 3) nl = 3;
-    }
-    s->np = np;
-    s->nl = nl;
-    s->n = np + nl;
-    s->no_lid = no_lid;
-    s->p = calloc(s->n, sizeof *s->p);
-    s->lv = malloc(2 * s->n * s->n * sizeof *s->lv);
-    s->ld = malloc(2 * s->n * s->n * sizeof *s->ld);
-    if (!s->p || !s->lv || !s->ld) {
-        free(bp); free(cnt); free(plen); free(cy);
-        fw_section2d_free(s);
-        fw_error_set(err, FW_ENOMEM, NULL, "section: out of memory");
-        return NULL;
-    }
+    *npiece_out = npiece;
+    return total;
+}
+
+/* The body panels, keel to waterline: cnt[k] panels of equal arc length along piece k. */
+static void place_body_panels(const double *cy, const double *cz, const size_t *bp, const size_t *cnt,
+                              const double *plen, size_t npiece, panel *p)
+{
     size_t ip = 0;
     for (size_t k = 0; k < npiece; k++) {
         /* uniform arc length along the piece bp[k]..bp[k+1] */
@@ -792,26 +272,17 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
                     seg++;
                 }
             }
-            panel_finish(&s->p[ip++], py, pz, ny, nz);
+            panel_finish(&p[ip++], py, pz, ny, nz);
             py = ny;
             pz = nz;
         }
     }
-    for (size_t k = 0; k < nl; k++) {
-        double ya = LID_FRAC * hb * (double)k / (double)nl;
-        double yb = LID_FRAC * hb * (double)(k + 1) / (double)nl;
-        panel_finish(&s->p[ip++], ya, 0.0, yb, 0.0);
-    }
-    free(bp); free(cnt); free(plen); free(cy);
+}
 
-    s->beam = 2.0 * hb;
-    s->draft = draft;
-    s->area = 2.0 * ahalf;
-    {
-        double teq = s->area / s->beam;
-        s->kirr1 = (FW_PI / s->beam) / tanh(FW_PI * teq / s->beam);
-    }
-    /* analytic ln r + ln r1 influences */
+/* The analytic ln r + ln r1 influences of every source panel (and its mirror) at every
+ * collocation point, and their normal derivatives on the body rows (pi on the diagonal). */
+static void log_influences(fw_section2d *s)
+{
     size_t N = s->n;
     for (size_t i = 0; i < N; i++) {
         const panel *pi = &s->p[i];
@@ -827,6 +298,88 @@ fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
             s->ld[i * 2 * N + jj] = i < s->np ? dn : 0.0;
         }
     }
+}
+
+fw_section2d *fw_section2d_new(const double *y, const double *z, size_t n,
+                               const fw_section2d_opts *opts, fw_error *err)
+{
+    if (!y || !z) {
+        fw_error_set(err, FW_EINVAL, "section", "section: NULL offsets");
+        return NULL;
+    }
+    if (n < 2) {
+        fw_error_set(err, FW_EINVAL, "section", "section needs >= 2 contour points, got %zu", n);
+        return NULL;
+    }
+    size_t np_req = opts && opts->n_panels ? opts->n_panels : DEFAULT_PANELS;
+    int no_lid = opts ? (opts->no_lid != 0) : 0;
+    if (np_req < 2 || np_req > MAX_PANELS) {
+        fw_error_set(err, FW_EINVAL, "n_panels", "n_panels must be in [2, %d], got %zu",
+                     MAX_PANELS, np_req);
+        return NULL;
+    }
+    double scale = 0.0, tol = 0.0;
+    if (check_offsets(y, z, n, &scale, &tol, err)) return NULL;
+    /* cleaned copy without repeated points */
+    double *cy = malloc(2 * n * sizeof *cy);
+    if (!cy) {
+        fw_error_set(err, FW_ENOMEM, NULL, "section: out of memory");
+        return NULL;
+    }
+    double *cz = cy + n;
+    size_t m = clean_contour(y, z, n, tol, cy, cz);
+    double draft = 0.0, ahalf = 0.0, ltot = 0.0;
+    if (contour_measures(cy, cz, m, tol, scale, &draft, &ahalf, &ltot, err)) {
+        free(cy);
+        return NULL;
+    }
+
+    size_t *bp = malloc(m * sizeof *bp);
+    size_t *cnt = malloc(m * sizeof *cnt);
+    double *plen = malloc(m * sizeof *plen);
+    fw_section2d *s = calloc(1, sizeof *s);
+    if (!bp || !cnt || !plen || !s) {
+        free(bp); free(cnt); free(plen); free(s); free(cy);
+        fw_error_set(err, FW_ENOMEM, NULL, "section: out of memory");
+        return NULL;
+    }
+    size_t npiece;
+    size_t np = panel_counts(cy, cz, m, np_req, ltot, bp, cnt, plen, &npiece);
+    double hb = cy[m - 1];
+    size_t nl = 0;
+    if (!no_lid) {
+        nl = (size_t)ceil(0.5 * (double)np * LID_FRAC * hb / ltot);
+        if (nl < 3) nl = 3;
+    }
+    s->np = np;
+    s->nl = nl;
+    s->n = np + nl;
+    s->no_lid = no_lid;
+    s->p = calloc(s->n, sizeof *s->p);
+    s->lv = malloc(2 * s->n * s->n * sizeof *s->lv);
+    s->ld = malloc(2 * s->n * s->n * sizeof *s->ld);
+    if (!s->p || !s->lv || !s->ld) {
+        free(bp); free(cnt); free(plen); free(cy);
+        fw_section2d_free(s);
+        fw_error_set(err, FW_ENOMEM, NULL, "section: out of memory");
+        return NULL;
+    }
+    place_body_panels(cy, cz, bp, cnt, plen, npiece, s->p);
+    for (size_t k = 0; k < nl; k++) { /* the lid, |y| <= LID_FRAC b/2 */
+        double ya = LID_FRAC * hb * (double)k / (double)nl;
+        double yb = LID_FRAC * hb * (double)(k + 1) / (double)nl;
+        panel_finish(&s->p[np + k], ya, 0.0, yb, 0.0);
+    }
+    free(bp); free(cnt); free(plen); free(cy);
+
+    s->beam = 2.0 * hb;
+    s->draft = draft;
+    s->area = 2.0 * ahalf;
+    {
+        double teq = s->area / s->beam;
+        s->kirr1 = (FW_PI / s->beam) / tanh(FW_PI * teq / s->beam);
+    }
+    log_influences(s);
     return s;
 }
 
@@ -959,11 +512,11 @@ static int assemble(const fw_section2d *s, const gctx *c, work *wk, fw_error *er
     }
     double *bp = wk->buf;
     for (size_t i = 0; i < N; i++) {
-        pt_init(c, &wk->pc[i], s->p[i].ym, s->p[i].zm, nj ? bp : NULL, nm ? bp + 4 * nj : NULL);
+        s2d_pt_init(c, &wk->pc[i], s->p[i].ym, s->p[i].zm, nj ? bp : NULL, nm ? bp + 4 * nj : NULL);
         bp += 4 * nj + 2 * nm;
     }
     for (size_t i = 0; i < N * NG; i++) {
-        pt_init(c, &wk->pg[i], s->p[i / NG].gy[i % NG], s->p[i / NG].gz[i % NG], NULL,
+        s2d_pt_init(c, &wk->pg[i], s->p[i / NG].gy[i % NG], s->p[i / NG].gz[i % NG], NULL,
                 nm ? bp : NULL);
         bp += 2 * nm;
     }
@@ -983,7 +536,7 @@ static int assemble(const fw_section2d *s, const gctx *c, work *wk, fw_error *er
                 for (size_t j = i; j < N; j++) {
                     if (fabs(s->p[i].ym - sg * s->p[j].ym) >= SERIES_Y * h + lmax) continue;
                     double o[4];
-                    green_j(c, &wk->pc[i], &wk->pc[j], sg, o);
+                    s2d_green_j(c, &wk->pc[i], &wk->pc[j], sg, o);
                     Jv[i * N + j] = Jv[j * N + i] = o[0];
                     Jy[i * N + j] = o[1];
                     Jz[i * N + j] = o[2];
@@ -1015,14 +568,14 @@ static int assemble(const fw_section2d *s, const gctx *c, work *wk, fw_error *er
                 if (!c->deep && ymin >= SERIES_Y * h) {
                     for (int g = 0; g < nq; g++) {
                         cplx o[3];
-                        green_series(c, pp, &qs[g], sg, o);
+                        s2d_green_series(c, pp, &qs[g], sg, o);
                         double wq = one ? pj->len : pj->gw[g];
                         for (int t = 0; t < 3; t++) gsum[t] += wq * o[t];
                     }
                 } else {
                     for (int g = 0; g < nq; g++) {
                         cplx o[3];
-                        green_e1part(c, tab, pp, &qs[g], sg, o);
+                        s2d_green_e1part(c, tab, pp, &qs[g], sg, o);
                         double wq = one ? pj->len : pj->gw[g];
                         for (int t = 0; t < 3; t++) gsum[t] += wq * o[t];
                     }
@@ -1090,7 +643,7 @@ int fw_section2d_solve(const fw_section2d *s, double omega_e, double depth_m, do
     if (wave && (st = check_wave(wave, err))) return st;
     double K = omega_e * omega_e / g;
     gctx c;
-    ctx_init(&c, K, depth_m);
+    s2d_ctx_init(&c, K, depth_m);
     work wk = {0};
     st = assemble(s, &c, &wk, err);
     if (st) { work_free(&wk); return st; }
@@ -1165,8 +718,8 @@ int fw_section2d_solve(const fw_section2d *s, double omega_e, double depth_m, do
             }
             fk *= -rho * g;
             fd *= -I * omega_e * rho * om;
-            out->f_fk = from_c(fk);
-            out->f_d = from_c(fd);
+            out->f_fk = s2d_from_c(fk);
+            out->f_d = s2d_from_c(fd);
         }
     }
     if (isfinite(depth_m)) {
@@ -1202,7 +755,7 @@ int fw_section2d_diffraction_direct_(const fw_section2d *s, double depth_m, doub
     st = check_common(s, om, depth_m, rho, g, err);
     if (st) return st;
     gctx c;
-    ctx_init(&c, om * om / g, depth_m);
+    s2d_ctx_init(&c, om * om / g, depth_m);
     work wk = {0};
     st = assemble(s, &c, &wk, err);
     if (st) { work_free(&wk); return st; }
@@ -1229,78 +782,7 @@ int fw_section2d_diffraction_direct_(const fw_section2d *s, double depth_m, doub
         for (size_t j = 0; j < N; j++) acc += wk.V[i * N + j] * wk.rhs[j];
         sum += acc * s->p[i].nz * s->p[i].len;
     }
-    *f_d = from_c(2.0 * I * om * rho * sum);
+    *f_d = s2d_from_c(2.0 * I * om * rho * sum);
     work_free(&wk);
-    return FW_OK;
-}
-
-int fw_section2d_green_(double K, double h, double y, double z, double eta, double zeta,
-                        int form, fw_complex out[3])
-{
-    if (!(K > 0.0) || !(h > 0.0) || z > 0.0 || zeta > 0.0 || (isfinite(h) && (z < -h || zeta < -h)))
-        return FW_EINVAL;
-    gctx *c = malloc(sizeof *c);
-    double *buf = malloc(2 * (4 * NJ_MAX + 2 * NM_MAX) * sizeof *buf);
-    if (!c || !buf) {
-        free(c);
-        free(buf);
-        return FW_ENOMEM;
-    }
-    ctx_init(c, K, h);
-    gpt pp[2];
-    size_t stride = 4 * (size_t)c->nj + 2 * (size_t)c->nm;
-    pt_init(c, &pp[0], y, z, buf, buf + 4 * c->nj);
-    pt_init(c, &pp[1], eta, zeta, buf + stride, buf + stride + 4 * c->nj);
-    cplx o[3];
-    int series = !c->deep && (form == FW_S2D_GREEN_SERIES ||
-                              (form == FW_S2D_GREEN_AUTO && fabs(y - eta) >= SERIES_Y * h));
-    if (series) {
-        green_series(c, &pp[0], &pp[1], 1.0, o);
-    } else {
-        green_e1part(c, NULL, &pp[0], &pp[1], 1.0, o);
-        if (!c->deep) {
-            double oj[4];
-            green_j(c, &pp[0], &pp[1], 1.0, oj);
-            for (int t = 0; t < 3; t++) o[t] += oj[t];
-        }
-        double ry = y - eta;
-        double r = hypot(ry, z - zeta), r1 = hypot(ry, z + zeta);
-        o[0] += log(r) + log(r1);
-        o[1] += ry / (r * r) + ry / (r1 * r1);
-        o[2] += (z - zeta) / (r * r) + (z + zeta) / (r1 * r1);
-        if (!c->deep) {
-            double r2 = hypot(ry, z + 2.0 * h + zeta);
-            o[0] += log(r2);
-            o[1] += ry / (r2 * r2);
-            o[2] += (z + 2.0 * h + zeta) / (r2 * r2);
-        }
-    }
-    free(c);
-    free(buf);
-    for (int t = 0; t < 3; t++) out[t] = from_c(o[t]);
-    return FW_OK;
-}
-
-int fw_section2d_e1_(double wr, double wi, int fast, fw_complex out[2])
-{
-    if (!(wi >= 0.0) || !isfinite(wr) || !isfinite(wi) || (wr == 0.0 && wi == 0.0)) return FW_EINVAL;
-    cplx w = wr + I * wi, f, g;
-    if (fast) {
-        e1tab t;
-        size_t nn = (size_t)E1_DIM * E1_DIM;
-        t.done = calloc(nn, 1);
-        t.c = malloc(nn * (E1_NT + 1) * sizeof *t.c);
-        t.g0 = malloc(nn * sizeof *t.g0);
-        if (!t.done || !t.c || !t.g0) {
-            free(t.done); free(t.c); free(t.g0);
-            return FW_ENOMEM;
-        }
-        e1_fast(&t, w, &f, &g);
-        free(t.done); free(t.c); free(t.g0);
-    } else {
-        expint_e1(w, &f, &g);
-    }
-    out[0] = from_c(f);
-    out[1] = from_c(g);
     return FW_OK;
 }

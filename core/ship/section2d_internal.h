@@ -1,6 +1,7 @@
 /*
- * section2d_internal.h — private entry points of core/section2d.c, for the
- * unit tests (tests/unit/test_section2d.c). Not part of the public API.
+ * section2d_internal.h — private entry points of the 2-D section solver
+ * (core/ship/section2d*.c) for the unit tests (tests/unit/test_section2d.c), and
+ * the internals its three files share. Not part of the public API.
  */
 #ifndef FAIRWAY_SECTION2D_INTERNAL_H
 #define FAIRWAY_SECTION2D_INTERNAL_H
@@ -45,5 +46,88 @@ size_t fw_section2d_n_lid_(const fw_section2d *s);
 /* First irregular wave number K_1 [1/m] of the equivalent rectangle (beam b,
  * draft area/b): K_1 b/2 = (pi/2) coth(pi T_eq / b). */
 double fw_section2d_k_irregular_(const fw_section2d *s);
+
+/* ---- shared by the three files of the solver (core/ship/section2d.c: panels and solver;
+ * section2d_e1.c: the exponential integral; section2d_green.c: the Green function). The method
+ * and every formula: docs/strip_section.md. */
+#include <complex.h>
+
+#include "fairway/common.h"
+
+#define NJ_MAX 96       /* nodes of the k-integral J */
+#define NM_MAX 40       /* evanescent modes of the series */
+#define SERIES_Y 0.5    /* series for |Y| >= SERIES_Y * h */
+#define E1_NT 18        /* Taylor terms of a node of the E1 lattice */
+#define E1_DIM 34       /* nodes of the E1 lattice per axis */
+
+typedef double complex cplx;
+
+static inline fw_complex s2d_from_c(cplx z)
+{
+    fw_complex r;
+    r.re = creal(z);
+    r.im = cimag(z);
+    return r;
+}
+
+/* Per-solve lattice of Taylor expansions of e^w E1(w) (section2d_e1.c); all NULL = none. */
+typedef struct e1tab {
+    unsigned char *done; /* E1_DIM^2: 0 = not yet, else the number of Taylor terms used */
+    cplx *c;             /* E1_DIM^2 x (E1_NT + 1) */
+    cplx *g0;            /* E1_DIM^2 */
+} e1tab;
+
+/* Green-function context of one K = omega^2/g and depth h (section2d_green.c). */
+typedef struct gctx {
+    double K, h, k0;
+    int deep;
+    double lnK, lnh;
+    double D0;       /* 1 - e^{-4 k0 h} + 4 k0 h e^{-2 k0 h} (deep: 1) */
+    double E2k0;     /* e^{-2 k0 h} */
+    /* J = PV int_0^L [ -dF e^{kv} cos kY - F (S - e^{kv}) cos kY - e^{-kh}/k ] dk */
+    int nj;
+    double jk[NJ_MAX], jw[NJ_MAX], jF[NJ_MAX], jdF[NJ_MAX], jeh[NJ_MAX];
+    double jiK[NJ_MAX], ji0[NJ_MAX];
+    int pole;
+    double R0, lnLK, lnL0;
+    /* series */
+    int nm;
+    double km[NM_MAX], cm[NM_MAX], dk[NM_MAX];
+    double pih; /* pi / h */
+} gctx;
+
+/* Per-point data. The k-node arrays (A = e^{kz}, B = e^{-k(z+2h)}, cos ky,
+ * sin ky) are set for panel midpoints only, the mode arrays (cos, sin of
+ * k_m (z + h)) wherever the series may be used. */
+typedef struct gpt {
+    double y, z;
+    double aK, cK, sK; /* e^{Kz}, cos Ky, sin Ky */
+    double A0, B0, c0, s0; /* e^{k0 z}, e^{-k0 (z+2h)}, cos k0 y, sin k0 y */
+    const double *A, *B, *cy, *sy;
+    const double *cm, *sm;
+} gpt;
+
+/* f = e^w E1(w) and g = f + ln w, Im w >= 0, w != 0: the solver's path (series for |w| <= 2.5,
+ * the lattice `t` (may be NULL) for 2.5 < |w| <= 16 in the second quadrant, else the reference
+ * evaluation). */
+void s2d_e1_fast(e1tab *t, cplx w, cplx *f, cplx *g);
+
+/* Gauss-Legendre nodes/weights on [-1, 1] (n points). */
+void s2d_gauss_legendre(int n, double *x, double *w);
+
+/* The context of K and h (h = INFINITY: deep water): wave number, J nodes, evanescent modes. */
+void s2d_ctx_init(gctx *c, double K, double h);
+
+/* jb: 4 nj doubles for the k-node arrays (or NULL); sb: 2 nm doubles for the mode arrays (or NULL). */
+void s2d_pt_init(const gctx *c, gpt *p, double y, double z, double *jb, double *sb);
+
+/* The regular part of G except J, field p, source q mirrored by sg; out = G, dG/dy, dG/dz. */
+void s2d_green_e1part(const gctx *c, e1tab *tab, const gpt *p, const gpt *q, double sg, cplx out[3]);
+
+/* J (finite depth), dJ/dy, dJ/dz at p and dJ/dzeta at q. */
+void s2d_green_j(const gctx *c, const gpt *p, const gpt *q, double sg, double out[4]);
+
+/* Full G by John's eigenfunction series (finite depth, |Y| > 0). */
+void s2d_green_series(const gctx *c, const gpt *p, const gpt *q, double sg, cplx out[3]);
 
 #endif
