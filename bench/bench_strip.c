@@ -1,4 +1,4 @@
-/* Benchmark: one full set of strip-theory transfer functions (issue 7 item 9).
+/* Benchmark: one full set of strip-theory transfer functions (docs/strip_theory.md).
  * The S175 (fixtures/hull/s175_offsets.csv resampled to 31 stations, VERES
  * mass properties), 40 frequencies 0.2-1.6 rad/s, 3 headings (180, 150,
  * 120 deg), one speed (10 kn), one depth (h/T = 1.3): 3,720 section solves

@@ -1,4 +1,4 @@
-/* Benchmark: single-transit risk evaluations per second (issue 3 item 11).
+/* Benchmark: single-transit risk evaluations per second (thesis Ch. 5; docs/method.md).
  *   (a) closed-form RAO built on 200 frequencies each time:
  *       fw_rao_closed_form_new + fw_transit_new + fw_transit_assess;
  *   (b) one prepared transit reused across sea states: fw_transit_assess only,

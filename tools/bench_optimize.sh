@@ -1,5 +1,5 @@
 #!/bin/sh
-# Benchmark (issue 5 item 10): wall time of the full Cam Pha grid
+# Benchmark (docs/simulation.md): wall time of the full Cam Pha grid
 # (fixtures/campha/case.json: 75 scenarios x 50 replications x 360 days) with
 # `fairway optimize` on 1 and 2 threads, and the peak resident memory.
 # Goal: < 10 s with 2 threads on a 2-core machine. Prints figures, asserts

@@ -237,8 +237,8 @@ static void truncation_note(const fw_rao_source *cf, const fw_rao_source *ve, do
     fw_transit_tf_free(vw);
 }
 
-/* Issue-7 check: CF/PDStrip stern m0 at 10 kn, Tz = 6, 7, 8 s, at several depths. */
-static void issue7_check(const fw_rao_source *cf, const fw_rao_source *pd, const grid *g)
+/* Stern m0 check (docs/motion_validation.md): CF/PDStrip stern m0 at 10 kn, Tz = 6, 7, 8 s, at several depths. */
+static void stern_m0_check(const fw_rao_source *cf, const fw_rao_source *pd, const grid *g)
 {
     const double ht[] = {2.0, 1.5, 1.3};
     printf("\n**Stern m0 ratio closed form / PDStrip, 10 kn, head seas, Tz = 6–8 s** (grid as above; "
@@ -324,8 +324,8 @@ int main(int argc, char **argv)
     m0_table("h = 19.00 m (h/T = 2.0), 10 kn", cf, pd, "P", NULL, NULL, 10.0, DEPTH_HT20, &common);
     m0_table("h = 12.35 m (h/T = 1.3), 10 kn", cf, pd, "P", NULL, NULL, 10.0, DEPTH_HT13, &common);
 
-    printf("\n### 4. Issue 7's figure\n");
-    issue7_check(cf, pd, &common);
+    printf("\n### 4. Stern m0, closed form / PDStrip\n");
+    stern_m0_check(cf, pd, &common);
 
     free(common.w);
     free(vwide.w);

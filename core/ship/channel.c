@@ -1,4 +1,4 @@
-/* Ship particulars and channel geometry (issue 3 item 1; docs/squat.md). */
+/* Ship particulars and channel geometry (docs/squat.md). */
 #include "fairway/channel.h"
 
 #include <math.h>

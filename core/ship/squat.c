@@ -1,5 +1,5 @@
 /* Squat: thesis Eq. 5.39 (Barrass) and the PIANC empirical formulae
- * (issue 3 item 4; docs/squat.md gives sources and validity ranges). */
+ * (docs/squat.md gives sources and validity ranges). */
 #include "fairway/squat.h"
 
 #include <math.h>

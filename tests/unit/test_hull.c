@@ -67,7 +67,7 @@ START_TEST(s175_matches_veres)
     ck_assert_uint_eq(fw_hull_n_stations(h), 24);
     ck_assert_double_eq_tol(fw_hull_max_draft(h), 11.0, 1e-12);
     fw_hydrostatics hs = hydro(h, 9.5, 9.55);
-    /* the MUST of issue 7: within 0.5 % of VERES */
+    /* the acceptance of docs/strip_hull.md: within 0.5 % of VERES */
     ck_assert_msg(REL(hs.displacement_kg / 1000.0, 24609.62) < 0.005, "displacement %.2f t", hs.displacement_kg / 1000.0);
     ck_assert_msg(REL(hs.lcb_m + 87.5, 84.953) < 0.005, "LCB %.3f m from AP", hs.lcb_m + 87.5);
     ck_assert_msg(REL(hs.kb_m, 5.207) < 0.005, "KB %.4f", hs.kb_m);

@@ -1,7 +1,7 @@
 /* Wave spectra and moments.
  * Expected values: closed forms of the moments (m_n = (a/4) b^((n-4)/4) Gamma(1-n/4)
  * for S = a w^-5 exp(-b w^-4), derived by the substitution u = b w^-4), the
- * issue's stated Eq. 5.38 check (Hs = 2 m, Tz = 8 s: m0 = 0.24950 m^2), an
+ * stated Eq. 5.38 check (Hs = 2 m, Tz = 8 s: m0 = 0.24950 m^2), an
  * independent fine-grid quadrature written in this test, and the published
  * Goda/DNV approximation of the JONSWAP normalisation. */
 #include <check.h>
@@ -60,7 +60,7 @@ START_TEST(pm_modified_eq_5_38)
 }
 END_TEST
 
-/* The acceptance check, on the CLI's default grid (400 points, 0.1 wp .. 20 wp). */
+/* The Eq. 5.38 check (Hs = 2 m, Tz = 8 s), on the CLI's default grid (400 points, 0.1 wp .. 20 wp). */
 START_TEST(pm_modified_sampled_moments)
 {
     fw_spectrum s = make(FW_SPECTRUM_PM_MODIFIED, 2.0, 8.0, 0.0, 0.0);

@@ -1,6 +1,6 @@
 /*
- * fairway/channel.h — the ship's main particulars and the channel geometry
- * (issue 3 item 1): one description from which the blockage for squat
+ * fairway/channel.h — the ship's main particulars and the channel geometry:
+ * one description from which the blockage for squat
  * (fairway/squat.h) and the sub-passages of Eq. 6.4-6.6 both come.
  * See docs/squat.md.
  *
