@@ -1,6 +1,6 @@
 /*
  * fft_internal.h — back ends behind fairway/fft.h. Not installed; used by
- * core/fft.c, by the unit tests (to test the built-in FFT in every build) and by
+ * core/base/fft*.c, by the unit tests (to test the built-in FFT in every build) and by
  * the benchmark (to compare the two back ends in one binary).
  *
  * Each back end has the same shape as the public API: an opaque plan for one

@@ -1,4 +1,4 @@
-/* Internals of the hull (core/hull.c, core/hull_particulars.c) shared with
+/* Internals of the hull (core/ship/hull.c, core/ship/hull_particulars.c) shared with
  * the unit tests. Not part of the public interface. */
 #ifndef FAIRWAY_HULL_INTERNAL_H
 #define FAIRWAY_HULL_INTERNAL_H

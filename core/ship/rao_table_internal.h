@@ -1,4 +1,4 @@
-/* Private to core/rao_table.c, rao_veres.c, rao_pdstrip.c and rao_csv.c:
+/* Private to core/ship/rao_table.c, rao_veres.c, rao_pdstrip.c and rao_csv.c:
  * text scanning and the grid builder shared by the table parsers. */
 #ifndef FAIRWAY_RAO_TABLE_INTERNAL_H
 #define FAIRWAY_RAO_TABLE_INTERNAL_H
