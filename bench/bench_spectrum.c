@@ -16,7 +16,7 @@ static double bench(fw_sea_params p, int with_init)
     double w[N], s[N], t[SAMPLES];
     fw_spectrum spec;
     fw_spectrum_init(&spec, &p, NULL);
-    fw_grid_uniform(0.1 * spec.wp, 20.0 * spec.wp, N, w, NULL);
+    fw_grid_uniform(0.1 * spec.wp_rad_s, 20.0 * spec.wp_rad_s, N, w, NULL);
     for (int k = 0; k < SAMPLES; k++) {
         long reps = 0;
         double t0 = bench_now(), t1;

@@ -25,7 +25,7 @@ int main(void){
   for(int k=0;k<5;k++){fw_tide tt; fw_tide_calibrate_k1o1(&g,ratios[k],&r,&tt,&info,NULL); printf("ratio %.2f: A_K1 %.4f A_O1 %.4f  max astro %.3f\n",ratios[k],tt.c[0].amplitude_m,tt.c[1].amplitude_m,tt.z0_m+tt.c[0].amplitude_m+tt.c[1].amplitude_m);}
   /* waves */
   double ang[8]; fw_climate_spec s=campha_spec(ang);
-  for(int f=0;f<2;f++){ s.gamma_fit=f; fw_climate *c; fw_climate_info ci; fw_climate_new(&s,&c,&ci,&e);
+  for(int f=0;f<2;f++){ s.gamma_fit=f; fw_climate_info ci; fw_climate *c = fw_climate_new(&s,&ci,&e);
     double q[8]; fw_climate_gamma_class_probs(c,q,NULL); const double *p=fw_climate_p_hs(c);
     double cnt[8]; for(int i=0;i<8;i++) cnt[i]=p[i]*8760.0; /* one year of hourly states */
     fw_gof gg; fw_gof_chisq(cnt,q,8,2,5,&gg,NULL);

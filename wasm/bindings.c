@@ -137,8 +137,8 @@ int fwb_spectrum(int kind, double hs_m, double tz_s, double tp_s, double gamma, 
     int rc = fw_spectrum_init(&spec, &p, err);
     if (rc != FW_OK) return rc;
     if (n == 0) {
-        wmin = 0.1 * spec.wp;
-        wmax = 20.0 * spec.wp;
+        wmin = 0.1 * spec.wp_rad_s;
+        wmax = 20.0 * spec.wp_rad_s;
         n = 400;
     }
     if ((rc = check_grid(wmin, wmax, n, err)) != FW_OK) return rc;
@@ -160,7 +160,7 @@ int fwb_spectrum(int kind, double hs_m, double tz_s, double tp_s, double gamma, 
         if (s) memcpy(s, v, nn * sizeof *v);
         if (moments) {
             double out[FWB_MOMENTS_N] = {m.m_1, m.m0, m.m1, m.m2, m.m4, m.hm0_m, m.tz_s, m.t01_s, m.te_s,
-                                         2.0 * FW_PI / spec.wp, fw_spectrum_moment_exact(&spec, 0)};
+                                         2.0 * FW_PI / spec.wp_rad_s, fw_spectrum_moment_exact(&spec, 0)};
             memcpy(moments, out, sizeof out);
         }
     }

@@ -58,8 +58,8 @@ int case_parse_grid(const char *file, const cJSON *root, const fw_spectrum *spec
     if (rc) return rc;
     /* Default: 400 points from 0.1 wp to 20 wp (at most 0.3% of m2 and 0.01%
      * of m0 beyond it for the PM-type tails). */
-    g->min = 0.1 * spec->wp;
-    g->max = 20.0 * spec->wp;
+    g->min = 0.1 * spec->wp_rad_s;
+    g->max = 20.0 * spec->wp_rad_s;
     g->n = 400;
     g->given = 0;
     if (grid) {

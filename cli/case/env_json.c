@@ -194,7 +194,7 @@ int env_load_climate(const char *file, const cJSON *node, const char *where, fw_
     if ((rc = cli_get_string(f, o, "", "gamma_fit", 0, &gf))) goto done;
     sp.gamma_fit = (gf && !strcmp(gf, "grouped_ml")) ? FW_GAMMA_FIT_GROUPED_ML : FW_GAMMA_FIT_MOMENTS;
     fw_error err = {0};
-    if (fw_climate_new(&sp, out, info, &err) != FW_OK) {
+    if (!(*out = fw_climate_new(&sp, info, &err))) {
         if (err.field[0]) cli_error("%s: %s: %s", f, err.field, err.message);
         else cli_error("%s: %s", f, err.message);
         rc = EXIT_USAGE;

@@ -634,7 +634,7 @@ int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g
         t->lpp_m = q0->lpp_m;
         t->beam_m = q0->beam_m;
         t->draft_m = q0->draft_m;
-        t->gravity_m_s2 = q0->gravity_m_s2;
+        t->g = q0->g;
         if (info) *info = jobs[0].info;
         for (size_t id = 0; id < nd; id++)
             for (size_t is = 0; is < ns; is++) {

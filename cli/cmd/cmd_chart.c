@@ -90,7 +90,7 @@ static int chart_spectrum(const char *in, double kc_max, chart **out)
     (void)m;
     char title[160], note[256];
     snprintf(title, sizeof title, "Wave spectrum (%s)", case_spectrum_name(spec.kind));
-    double tp = 2.0 * PI / spec.wp;
+    double tp = 2.0 * PI / spec.wp_rad_s;
     snprintf(note, sizeof note, "Hs = %.2f m\nTz = %.2f s\nTp = %.2f s", 4.0 * sqrt(m0x), 2.0 * PI * sqrt(m0x / m2x), tp);
     chart *c = chart_new(title);
     int bad = !c;
@@ -206,7 +206,7 @@ static int chart_beta_hs(const char *in, double kc_max, chart **out)
     int rc = transit_case_load(in, &tc);
     if (rc) return rc;
     static const double speeds[] = {5.0, 7.5, 10.0, 12.5};
-    double tz[NTZ], y[NTZ], hs = tc.sea.hs, ymax = 0.0;
+    double tz[NTZ], y[NTZ], hs = tc.sea.hs_m, ymax = 0.0;
     tz_grid(tz);
     fw_policy_cell cells[NTZ];
     char title[200];
@@ -376,7 +376,7 @@ static int chart_response(const char *in, double kc_max, chart **out)
         int ir = bad ? -1 : chart_add_line(c, "response S_r = |Hz|\xC2\xB2 S\xCE\xB7", tc.grid.omega, sr, n);
         int iw = ir < 0 ? -1 : chart_add_line(c, wlabel, tc.grid.omega, sw, n);
         bad = bad || ir < 0 || iw < 0 || chart_series_style(c, iw, 6, 1, 1.2) < 0;
-        snprintf(note, sizeof note, "Hs = %.2f m, %.1f kn, h = %.2f m\nsignificant motion 4 sqrt(m0) = %.3f m", tc.sea.hs,
+        snprintf(note, sizeof note, "Hs = %.2f m, %.1f kn, h = %.2f m\nsignificant motion 4 sqrt(m0) = %.3f m", tc.sea.hs_m,
                  tc.tc.speed_m_s / FW_KNOT_M_S, depth, resp.significant_m);
         double ymax = srmax > 0.0 ? srmax : 1.0;
         bad = bad || chart_annotate(c, tc.grid.omega[n / 2], 0.8 * ymax, note, CHART_ANCHOR_START) < 0;

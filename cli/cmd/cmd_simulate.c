@@ -531,7 +531,7 @@ static void *worker(void *arg)
     sim_job *j = arg;
     fw_sim_cache *cache = NULL;
     fw_error err = {0};
-    int rc = fw_sim_cache_new(j->sc, &cache, &err);
+    int rc = (cache = fw_sim_cache_new(j->sc, &err)) ? FW_OK : err.code;
     for (;;) {
         pthread_mutex_lock(&j->mu);
         if (rc && !j->rc) { j->rc = rc; j->err = err; }
@@ -604,7 +604,7 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
     make_scenario(c, bed, speed, ships, opt, &sc);
     fw_error err = {0};
     fw_sim_cache *probe = NULL;
-    if (fw_sim_cache_new(&sc, &probe, &err) != FW_OK) {
+    if (!(probe = fw_sim_cache_new(&sc, &err))) {
         if (!strcmp(err.field, "levels")) {
             cli_error("%s: tide: %s: %s", c->file, c->tide_file, err.message);
             return EXIT_USAGE;
@@ -703,7 +703,7 @@ static void *draw_worker(void *arg)
         pthread_mutex_unlock(&j->mu);
         if (k >= j->nrep) break;
         fw_error err = {0};
-        int rc = fw_sim_draw_new(j->sc, j->seed, (uint64_t)k, &j->d[k], &err);
+        int rc = (j->d[k] = fw_sim_draw_new(j->sc, j->seed, (uint64_t)k, &err)) ? FW_OK : err.code;
         if (rc) {
             pthread_mutex_lock(&j->mu);
             if (!j->rc) { j->rc = rc; j->err = err; }

@@ -58,7 +58,7 @@ int cmd_spectrum(int argc, char **argv)
     fw_moments m;
     int rc = case_load_spectrum(in, &spec, &grid, &s, &m);
     if (rc) return rc;
-    double tp = 2.0 * 3.14159265358979323846 / spec.wp;
+    double tp = 2.0 * 3.14159265358979323846 / spec.wp_rad_s;
     double m0x = fw_spectrum_moment_exact(&spec, 0), m2x = fw_spectrum_moment_exact(&spec, 2);
     double miss0 = 1.0 - m.m0 / m0x, miss2 = 1.0 - m.m2 / m2x;
     char w0[160] = "", w2[160] = "";
@@ -92,7 +92,7 @@ int cmd_spectrum(int argc, char **argv)
     int bad = !o;
     if (o) {
         cJSON_AddStringToObject(o, "spectrum", case_spectrum_name(spec.kind));
-        bad |= cli_add_number(o, "hs_m", spec.hs);
+        bad |= cli_add_number(o, "hs_m", spec.hs_m);
         if (spec.kind == FW_SPECTRUM_JONSWAP) {
             bad |= cli_add_number(o, "gamma", spec.gamma);
             bad |= cli_add_number(o, "jonswap_normalisation", spec.norm);

@@ -217,7 +217,8 @@ static int fit_grouped_ml(const double *e, const double *p, size_t n, double *k,
     return FW_OK;
 }
 
-int fw_climate_new(const fw_climate_spec *spec, fw_climate **out, fw_climate_info *info, fw_error *err)
+/* fw_climate_new with a status: *out is the climate, NULL on failure. */
+static int climate_make(const fw_climate_spec *spec, fw_climate **out, fw_climate_info *info, fw_error *err)
 {
     if (!out) return fw_error_set(err, FW_EINVAL, "climate", "output is NULL");
     *out = NULL;
@@ -334,6 +335,17 @@ int fw_climate_new(const fw_climate_spec *spec, fw_climate **out, fw_climate_inf
     }
     *out = c;
     return FW_OK;
+}
+
+fw_climate *fw_climate_new(const fw_climate_spec *spec, fw_climate_info *info, fw_error *err)
+{
+    fw_climate *c = NULL;
+    int rc = climate_make(spec, &c, info, err);
+    if (rc != FW_OK) {
+        if (err) err->code = rc;
+        return NULL;
+    }
+    return c;
 }
 
 size_t fw_climate_n_hs(const fw_climate *c) { return c ? c->n_hs : 0; }

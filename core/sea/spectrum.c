@@ -9,8 +9,8 @@
 /* JONSWAP peak-enhancement exponent r(omega). */
 static double jonswap_r(const fw_spectrum *s, double w)
 {
-    double sigma = (w <= s->wp) ? 0.07 : 0.09;
-    double d = (w - s->wp) / (sigma * s->wp);
+    double sigma = (w <= s->wp_rad_s) ? 0.07 : 0.09;
+    double d = (w - s->wp_rad_s) / (sigma * s->wp_rad_s);
     return exp(-0.5 * d * d);
 }
 
@@ -35,12 +35,12 @@ static double jonswap_excess(const fw_spectrum *s, int n)
     double lg = log(s->gamma);
     double total = 0.0;
     for (int side = 0; side < 2; side++) {
-        double lo = side == 0 ? s->wp * (1.0 - 10.0 * 0.07) : s->wp;
-        double hi = side == 0 ? s->wp : s->wp * (1.0 + 10.0 * 0.09);
+        double lo = side == 0 ? s->wp_rad_s * (1.0 - 10.0 * 0.07) : s->wp_rad_s;
+        double hi = side == 0 ? s->wp_rad_s : s->wp_rad_s * (1.0 + 10.0 * 0.09);
         double h = (hi - lo) / m, sum = 0.0;
         for (int i = 0; i <= m; i++) {
             double w = lo + h * i;
-            if (side == 0 && i == m) w = s->wp;
+            if (side == 0 && i == m) w = s->wp_rad_s;
             double f = pow(w, n) * base_eval(s, w) * expm1(lg * jonswap_r(s, w));
             double c = (i == 0 || i == m) ? 1.0 : ((i & 1) ? 4.0 : 2.0);
             sum += c * f;
@@ -75,7 +75,7 @@ int fw_spectrum_init(fw_spectrum *s, const fw_sea_params *p, fw_error *err)
         return fw_error_set(err, FW_EINVAL, pf, "%g s is outside the supported range 0.5..40 s", per);
 
     s->kind = p->kind;
-    s->hs = p->hs_m;
+    s->hs_m = p->hs_m;
     s->gamma = 1.0;
     s->norm = 1.0;
     double hs2 = p->hs_m * p->hs_m;
@@ -106,7 +106,7 @@ int fw_spectrum_init(fw_spectrum *s, const fw_sea_params *p, fw_error *err)
     default:
         return fw_error_set(err, FW_EINVAL, "spectrum", "unknown spectrum kind %d", (int)p->kind);
     }
-    s->wp = pow(0.8 * s->b, 0.25);
+    s->wp_rad_s = pow(0.8 * s->b, 0.25);
     if (p->kind == FW_SPECTRUM_JONSWAP) {
         double g = p->gamma == 0.0 ? 3.3 : p->gamma;
         if (!isfinite(g) || g < 1.0 || g > 20.0)

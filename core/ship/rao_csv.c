@@ -199,7 +199,7 @@ static int read_meta(const char *text, size_t len, fw_rao_table *t, int *have_xr
     const char *s;
     size_t n;
     static const char *const numkeys[] = {"x_ref_m", "lpp_m", "beam_m", "draft_m", "gravity_m_s2"};
-    double *numdst[] = {&t->x_ref_m, &t->lpp_m, &t->beam_m, &t->draft_m, &t->gravity_m_s2};
+    double *numdst[] = {&t->x_ref_m, &t->lpp_m, &t->beam_m, &t->draft_m, &t->g};
     *have_xref = 0;
     size_t seen[8] = {0}; /* line of the 5 number keys, ship, source */
     while (fw_rt_next_line(&lines, &s, &n)) {
@@ -323,7 +323,7 @@ int fw_rao_table_write_csv(const fw_rao_table *t, char **text_out, size_t *len, 
     if (isfinite(t->lpp_m)) put(&b, "# lpp_m = %.17g\n", t->lpp_m);
     if (isfinite(t->beam_m)) put(&b, "# beam_m = %.17g\n", t->beam_m);
     if (isfinite(t->draft_m)) put(&b, "# draft_m = %.17g\n", t->draft_m);
-    if (isfinite(t->gravity_m_s2)) put(&b, "# gravity_m_s2 = %.17g\n", t->gravity_m_s2);
+    if (isfinite(t->g)) put(&b, "# gravity_m_s2 = %.17g\n", t->g);
     put(&b, "# x_ref_m = %.17g\n", t->x_ref_m);
     put(&b, "speed_kn,heading_deg,omega_rad_s,%sheave_amp_m_per_m,heave_phase_deg,pitch_amp_rad_per_m,pitch_phase_deg\n",
         t->n_depth ? "depth_m," : "");

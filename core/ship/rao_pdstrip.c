@@ -37,7 +37,7 @@ static int pdstrip_meta(const char *text, size_t len, fw_rao_table *t, fw_error 
             lpp = v;
             if (fw_rt_comment_number(s, n, "B", &v)) t->beam_m = v;
             if (fw_rt_comment_number(s, n, "T", &v)) t->draft_m = v;
-            if (fw_rt_comment_number(s, n, "g", &v)) t->gravity_m_s2 = v;
+            if (fw_rt_comment_number(s, n, "g", &v)) t->g = v;
         }
         const char *f = fw_rt_find(s, n, " m fwd of AP");
         if (isnan(lcg_ap) && f && fw_rt_find(s, (size_t)(f - s), "LCG") && number_before(s, f, &v)) lcg_ap = v;
@@ -154,7 +154,7 @@ int fw_rao_table_merge_depths(const fw_rao_table *const *tables, size_t n, fw_ra
     m->lpp_m = t0->lpp_m;
     m->beam_m = t0->beam_m;
     m->draft_m = t0->draft_m;
-    m->gravity_m_s2 = t0->gravity_m_s2;
+    m->g = t0->g;
     int rc = fw_rao_table_validate(m, err);
     if (rc) {
         fw_rao_table_free(m);

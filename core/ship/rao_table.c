@@ -72,7 +72,7 @@ fw_rao_table *fw_rao_table_new(size_t n_speed, size_t n_heading, size_t n_omega,
     t->x_ref_m = 0.0;
     strcpy(t->source, "table");
     t->ship[0] = '\0';
-    t->lpp_m = t->beam_m = t->draft_m = t->gravity_m_s2 = NAN;
+    t->lpp_m = t->beam_m = t->draft_m = t->g = NAN;
     return t;
 }
 
@@ -111,7 +111,7 @@ fw_rao_table *fw_rao_table_copy(const fw_rao_table *t, fw_error *err)
     c->lpp_m = t->lpp_m;
     c->beam_m = t->beam_m;
     c->draft_m = t->draft_m;
-    c->gravity_m_s2 = t->gravity_m_s2;
+    c->g = t->g;
     return c;
 }
 

@@ -263,7 +263,7 @@ int fw_rao_table_parse_re1(const char *text, size_t len, fw_rao_table **out, fw_
     t->lpp_m = dims[0];
     t->beam_m = dims[1];
     t->draft_m = dims[2];
-    t->gravity_m_s2 = rg[1];
+    t->g = rg[1];
     rc = fw_rao_table_validate(t, err);
 done:
     free(spd);

@@ -320,7 +320,7 @@ int fw_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *grid, fw_ra
     t->lpp_m = L;
     t->beam_m = hs.bwl_m;
     t->draft_m = T;
-    t->gravity_m_s2 = g;
+    t->g = g;
 
     double *xs = buf, *a = buf + m, *bb = buf + 2 * m, *bw = buf + 3 * m;
     fw_complex *ffk = cbuf, *fdd = cbuf + m;

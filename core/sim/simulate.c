@@ -142,7 +142,8 @@ void fw_sim_cache_free(fw_sim_cache *c)
 
 size_t fw_sim_cache_prepared(const fw_sim_cache *c) { return c ? c->prepared : 0; }
 
-int fw_sim_cache_new(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err)
+/* fw_sim_cache_new with a status: *out is the cache, NULL on failure. */
+static int sim_cache_make(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err)
 {
     if (!s || !out) return fw_error_set(err, FW_EINVAL, "scenario", "NULL argument");
     *out = NULL;
@@ -281,6 +282,17 @@ int fw_sim_cache_new(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err
     }
     *out = c;
     return FW_OK;
+}
+
+fw_sim_cache *fw_sim_cache_new(const fw_sim_scenario *s, fw_error *err)
+{
+    fw_sim_cache *c = NULL;
+    int rc = sim_cache_make(s, &c, err);
+    if (rc != FW_OK) {
+        if (err) err->code = rc;
+        return NULL;
+    }
+    return c;
 }
 
 /* Evaluation of one candidate (levels, heading class, sea, draft). */
@@ -505,12 +517,14 @@ void fw_sim_draw_free(fw_sim_draw *d)
     free(d);
 }
 
-int fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_sim_draw **out, fw_error *err)
+/* fw_sim_draw_new with a status: *out is the draw, NULL on failure. */
+static int sim_draw_make(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_sim_draw **out,
+                         fw_error *err)
 {
     if (!out) return fw_error_set(err, FW_EINVAL, "draw", "NULL argument");
     *out = NULL;
     fw_sim_cache *c = NULL;
-    int rc = fw_sim_cache_new(s, &c, err); /* validation and grid size */
+    int rc = sim_cache_make(s, &c, err); /* validation and grid size */
     if (rc) return rc;
     fw_sim_draw *d = calloc(1, sizeof *d);
     if (d) {
@@ -535,6 +549,17 @@ int fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replicatio
     if (rc) { fw_sim_draw_free(d); return rc; }
     *out = d;
     return FW_OK;
+}
+
+fw_sim_draw *fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_error *err)
+{
+    fw_sim_draw *d = NULL;
+    int rc = sim_draw_make(s, seed, replication, &d, err);
+    if (rc != FW_OK) {
+        if (err) err->code = rc;
+        return NULL;
+    }
+    return d;
 }
 
 static int run_core(const fw_sim_scenario *s, fw_sim_cache *c, fw_rng *rng, fw_sim_result *out, fw_error *err);

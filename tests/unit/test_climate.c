@@ -25,7 +25,8 @@ static fw_climate *make_campha(fw_gamma_fit fit, fw_climate_info *info)
     s.gamma_fit = fit;
     fw_climate *c = NULL;
     fw_error e = {0};
-    int rc = fw_climate_new(&s, &c, info, &e);
+    c = fw_climate_new(&s, info, &e);
+    int rc = c ? FW_OK : e.code;
     ck_assert_msg(rc == FW_OK, "%s", e.message);
     return c;
 }
@@ -55,7 +56,8 @@ static int new_err(fw_climate_spec *s, fw_error *e)
 {
     fw_climate *c = NULL;
     memset(e, 0, sizeof *e);
-    int rc = fw_climate_new(s, &c, NULL, e);
+    c = fw_climate_new(s, NULL, e);
+    int rc = c ? FW_OK : e->code;
     ck_assert(c == NULL || rc == FW_OK);
     fw_climate_free(c);
     return rc;
@@ -241,7 +243,7 @@ START_TEST(grouped_ml_recovers_parameters)
     fw_climate *c = NULL;
     fw_climate_info info;
     fw_error e = {0};
-    ck_assert_int_eq(fw_climate_new(&s, &c, &info, &e), FW_OK);
+    ck_assert((c = fw_climate_new(&s, &info, &e)) != NULL);
     ck_assert_msg(fabs(info.gamma_shape - 2.2) < 1e-4 && fabs(info.gamma_scale - 0.35) < 1e-5, "%.10g %.10g",
                   info.gamma_shape, info.gamma_scale);
     ck_assert_int_eq(info.normalised, 0);

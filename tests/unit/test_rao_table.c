@@ -139,7 +139,7 @@ START_TEST(veres_import)
     ck_assert_double_eq_tol(t->lpp_m, 175.0, 1e-9);
     ck_assert_double_eq_tol(t->beam_m, 25.4, 1e-5);
     ck_assert_double_eq_tol(t->draft_m, 9.5, 1e-9);
-    ck_assert_double_eq_tol(t->gravity_m_s2, 9.81, 1e-6);
+    ck_assert_double_eq_tol(t->g, 9.81, 1e-6);
     /* speeds snapped to whole knots: 20 kn is exactly 20 kn */
     for (size_t i = 0; i < 5; i++) ck_assert_double_eq(t->speed_m_s[i], 5.0 * (double)i * KN);
     ck_assert_double_eq(t->heading_rad[0], 0.0);
@@ -171,7 +171,7 @@ START_TEST(veres_long_waves)
     fw_rao_source *s = fw_rao_source_from_table(t, &err);
     ck_assert_msg(s != NULL, "%s", err.message);
     ck_assert_str_eq(s->name, "veres");
-    double w = t->omega_rad_s[0], k = w * w / t->gravity_m_s2;
+    double w = t->omega_rad_s[0], k = w * w / t->g;
     fw_complex h, p;
     /* head seas: the ship follows the surface eta = cos(wt + kx): heave -> 1,
      * pitch (bow down) -> -i k */
@@ -188,7 +188,7 @@ START_TEST(veres_long_waves)
     /* the trend towards long waves: |pitch|/k - 1 and |heave| - 1 small over
      * the three longest periods (60, 30, 25 s) in head seas */
     for (size_t i = 0; i < 3; i++) {
-        double wi = t->omega_rad_s[i], ki = wi * wi / t->gravity_m_s2;
+        double wi = t->omega_rad_s[i], ki = wi * wi / t->g;
         ck_assert_int_eq(eval1(s, query(0, 180, INFINITY), wi, &h, &p, &err), FW_OK);
         ck_assert_double_eq_tol(cabs_(h), 1.0, 0.03);
         ck_assert_double_eq_tol(cabs_(p) / ki, 1.0, 0.03);
@@ -221,7 +221,7 @@ START_TEST(veres_heading_convention)
         if (ah > best_head) best_head = ah, w_head = t->omega_rad_s[iw];
         if (af > best_follow) best_follow = af;
     }
-    double U = 20 * KN, we = w_head + w_head * w_head / t->gravity_m_s2 * U;
+    double U = 20 * KN, we = w_head + w_head * w_head / t->g * U;
     ck_assert_msg(best_head > 1.3, "head-sea heave peak %g", best_head);
     ck_assert_msg(w_head > 0.45 && w_head < 0.65, "head-sea heave peak at %g rad/s", w_head);
     ck_assert_msg(we > 0.75 && we < 0.95, "encounter frequency of the peak %g rad/s", we);

@@ -58,7 +58,7 @@ START_TEST(deep_channel_poisson)
     fix_init(&f, 30.0, 12.0, 2.0, 1.0);
     fw_sim_cache *c = NULL;
     fw_error e = {0};
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) != NULL);
     const int R = 400;
     double sum = 0.0, ss = 0.0;
     for (int r = 0; r < R; r++) {
@@ -94,7 +94,7 @@ START_TEST(tidal_window_waiting)
     f.s.level_bin_m = 0.001;
     fw_sim_cache *c = NULL;
     fw_error e = {0};
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) != NULL);
     double P = 360.0 / 15.0410686;
     double want = P / 8.0 + 0.05 / 4.0;
     double w = 0.0, n = 0.0, frac_wait = 0.0;
@@ -127,7 +127,7 @@ START_TEST(shallow_all_topup)
     ck_assert_double_eq_tol(tpc, 1.025 * (1.0 + 1.6) / 3.0 * 200.0 * 30.0 / 100.0, 1e-12);
     fw_sim_cache *c = NULL;
     fw_error e = {0};
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) != NULL);
     for (int r = 0; r < 3; r++) {
         fw_sim_result res;
         ck_assert_int_eq(fw_sim_run(&f.s, c, 3, (uint64_t)r, &res, &e), FW_OK);
@@ -146,7 +146,7 @@ static void run_reps(fw_sim_scenario *s, const int *order, int n, fw_sim_result 
 {
     fw_sim_cache *c = NULL;
     fw_error e = {0};
-    ck_assert_int_eq(fw_sim_cache_new(s, &c, &e), FW_OK);
+    ck_assert((c = fw_sim_cache_new(s, &e)) != NULL);
     for (int i = 0; i < n; i++) ck_assert_int_eq(fw_sim_run(s, c, 42, (uint64_t)order[i], &out[order[i]], &e), FW_OK);
     fw_sim_cache_free(c);
 }
@@ -168,7 +168,7 @@ static fw_climate *small_climate(void)
     sp.dir_angle_deg = ang;
     sp.total = 100.0;
     fw_climate *c = NULL;
-    ck_assert_int_eq(fw_climate_new(&sp, &c, NULL, NULL), FW_OK);
+    ck_assert((c = fw_climate_new(&sp, NULL, NULL)) != NULL);
     return c;
 }
 
@@ -214,15 +214,15 @@ START_TEST(errors_and_helpers)
     fw_sim_cache *c = NULL;
     fw_error e = {0};
     f.s.horizon_h = 0.01; /* transit is 60 s = 0.0167 h */
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_EINVAL);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) == NULL && e.code == FW_EINVAL);
     ck_assert_str_eq(e.field, "horizon_h");
     f.s.horizon_h = 48.0;
     f.s.ships = 0.0;
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_EINVAL);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) == NULL && e.code == FW_EINVAL);
     ck_assert_str_eq(e.field, "ships");
     f.s.ships = 10.0;
     fw_tide_init(&f.tide, 2.0);
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_EINVAL);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) == NULL && e.code == FW_EINVAL);
     ck_assert_str_eq(e.field, "constituents");
     ck_assert(c == NULL);
     /* Student t: t_{0.975,1} = 12.706, t_{0.975,2} = 4.303, t_{0.975,49} = 2.0096, t_{0.975,9} = 2.2622 */
@@ -268,7 +268,7 @@ START_TEST(sub_passage_times)
     f.s.level_bin_m = 0.001;
     fw_sim_cache *c = NULL;
     fw_error e = {0};
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) != NULL);
     double P = 360.0 / 15.0410686, L = P * 270.25 / 360.0;
     double want = L * L / (2.0 * P) + (L / P) * 0.05 / 2.0;
     double w = 0.0, n = 0.0, waited = 0.0;
@@ -306,11 +306,11 @@ START_TEST(level_series_tide)
     fw_level_series ls = {NULL, z, n, 0.0, 0.01};
     fw_sim_cache *c = NULL, *cs = NULL;
     fw_error e = {0};
-    ck_assert_int_eq(fw_sim_cache_new(&f.s, &c, &e), FW_OK);
+    ck_assert((c = fw_sim_cache_new(&f.s, &e)) != NULL);
     fw_sim_scenario s2 = f.s;
     s2.tide = NULL;
     s2.levels = &ls;
-    ck_assert_int_eq(fw_sim_cache_new(&s2, &cs, &e), FW_OK);
+    ck_assert((cs = fw_sim_cache_new(&s2, &e)) != NULL);
     double w1 = 0.0, w2 = 0.0, n1 = 0.0, n2 = 0.0;
     for (int r = 0; r < 3; r++) {
         fw_sim_result a, b;
@@ -326,7 +326,7 @@ START_TEST(level_series_tide)
     fw_sim_cache_free(cs);
     cs = NULL;
     ls.n = n / 2;
-    ck_assert_int_eq(fw_sim_cache_new(&s2, &cs, &e), FW_EINVAL);
+    ck_assert((cs = fw_sim_cache_new(&s2, &e)) == NULL && e.code == FW_EINVAL);
     ck_assert_str_eq(e.field, "levels");
     ck_assert_ptr_null(cs);
     fw_sim_cache_free(c);

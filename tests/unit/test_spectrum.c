@@ -54,7 +54,7 @@ START_TEST(pm_modified_eq_5_38)
     ck_assert(isinf(fw_spectrum_moment_exact(&s, 4)));
     /* peak at wp^4 = (4/5) 497 / Tz^4 */
     double wp = pow(0.8 * 497.0, 0.25) / 8.0;
-    ck_assert_double_eq_tol(s.wp, wp, 1e-15);
+    ck_assert_double_eq_tol(s.wp_rad_s, wp, 1e-15);
     ck_assert(fw_spectrum_eval(&s, wp) > fw_spectrum_eval(&s, wp * (1 + 1e-4)));
     ck_assert(fw_spectrum_eval(&s, wp) > fw_spectrum_eval(&s, wp * (1 - 1e-4)));
 }
@@ -66,7 +66,7 @@ START_TEST(pm_modified_sampled_moments)
     fw_spectrum s = make(FW_SPECTRUM_PM_MODIFIED, 2.0, 8.0, 0.0, 0.0);
     enum { N = 400 };
     double w[N], v[N];
-    ck_assert_int_eq(fw_grid_uniform(0.1 * s.wp, 20.0 * s.wp, N, w, NULL), FW_OK);
+    ck_assert_int_eq(fw_grid_uniform(0.1 * s.wp_rad_s, 20.0 * s.wp_rad_s, N, w, NULL), FW_OK);
     fw_spectrum_eval_n(&s, w, v, N);
     fw_moments m;
     ck_assert_int_eq(fw_moments_sampled(w, v, N, 0, &m, NULL), FW_OK);
@@ -75,7 +75,7 @@ START_TEST(pm_modified_sampled_moments)
     ck_assert_double_eq_tol(m.hm0_m, 4.0 * sqrt(m.m0), 1e-15);
     ck_assert_double_eq_tol(m.t01_s, 2.0 * FW_PI * m.m0 / m.m1, 1e-12);
     ck_assert_double_eq_tol(m.te_s, 2.0 * FW_PI * m.m_1 / m.m0, 1e-12);
-    ck_assert(fabs(m.tp_s - 2.0 * FW_PI / s.wp) < 2.0 * FW_PI / s.wp * 0.03); /* grid spacing */
+    ck_assert(fabs(m.tp_s - 2.0 * FW_PI / s.wp_rad_s) < 2.0 * FW_PI / s.wp_rad_s * 0.03); /* grid spacing */
     /* Simpson on the same grid agrees with the trapezoid rule closely */
     fw_moments ms;
     ck_assert_int_eq(fw_moments_sampled(w, v, N, 1, &ms, NULL), FW_OK);
@@ -88,20 +88,20 @@ START_TEST(bretschneider_closed_forms)
     fw_spectrum s = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 10.0, 0.0);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 0), 9.0 / 16.0, 1e-15);
     ck_assert_double_eq_tol(ref_moment(&s, 0, 0.05, 400.0, 20000), 9.0 / 16.0, 1e-9);
-    ck_assert_double_eq_tol(s.wp, 2.0 * FW_PI / 10.0, 1e-15);
+    ck_assert_double_eq_tol(s.wp_rad_s, 2.0 * FW_PI / 10.0, 1e-15);
     /* given Tz instead: the spectral moments return that Tz exactly */
     fw_spectrum z = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 7.0, 0.0, 0.0);
     double tz = 2.0 * FW_PI * sqrt(fw_spectrum_moment_exact(&z, 0) / fw_spectrum_moment_exact(&z, 2));
     ck_assert_double_eq_tol(tz, 7.0, 1e-12);
     /* the modified PM of Eq. 5.38 is a Bretschneider shape with its own m0 */
     fw_spectrum p = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 7.0, 0.0, 0.0);
-    fw_spectrum b = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 2.0 * FW_PI / p.wp, 0.0);
+    fw_spectrum b = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 2.0 * FW_PI / p.wp_rad_s, 0.0);
     for (double w = 0.3; w < 3.0; w += 0.1) {
         double ratio = fw_spectrum_eval(&p, w) / fw_spectrum_eval(&b, w);
         ck_assert_double_eq_tol(ratio, 124.0 / 497.0 * 4.0, 1e-12);
     }
     /* PM-modified given tp_s: the same spectrum as given the equivalent tz_s */
-    fw_spectrum q = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 0.0, 2.0 * FW_PI / p.wp, 0.0);
+    fw_spectrum q = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 0.0, 2.0 * FW_PI / p.wp_rad_s, 0.0);
     ck_assert_double_eq_tol(q.b, p.b, 1e-14 * p.b);
 }
 END_TEST
@@ -123,8 +123,8 @@ START_TEST(jonswap_normalisation)
          * DNV gives for 1 <= gamma <= 7 (it degrades above: 0.140 vs 0.230 at 20) */
         if (gammas[i] <= 7.0) ck_assert(fabs(j.norm / (1.0 - 0.287 * log(gammas[i])) - 1.0) < 0.02);
         /* the peak stays at wp */
-        ck_assert(fw_spectrum_eval(&j, j.wp) > fw_spectrum_eval(&j, j.wp * 1.001));
-        ck_assert(fw_spectrum_eval(&j, j.wp) > fw_spectrum_eval(&j, j.wp * 0.999));
+        ck_assert(fw_spectrum_eval(&j, j.wp_rad_s) > fw_spectrum_eval(&j, j.wp_rad_s * 1.001));
+        ck_assert(fw_spectrum_eval(&j, j.wp_rad_s) > fw_spectrum_eval(&j, j.wp_rad_s * 0.999));
     }
     fw_spectrum d = make(FW_SPECTRUM_JONSWAP, 2.5, 0.0, 9.0, 0.0);
     ck_assert_double_eq(d.gamma, 3.3);

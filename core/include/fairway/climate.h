@@ -80,12 +80,12 @@ typedef enum fw_climate_mode {
     FW_CLIMATE_GAMMA = 1  /* the thesis's alternative: Gamma Hs, independent Tz and direction */
 } fw_climate_mode;
 
-/* Validate and copy a spec. On success *out is a new climate and *info (may
- * be NULL) is filled. Errors: FW_EINVAL naming the table and cell
+/* Validate and copy a spec: a new climate, and *info (may be NULL) filled;
+ * NULL on failure with err filled. Errors: FW_EINVAL naming the table and cell
  * ("p_hs_tz[2][3] is negative (-0.1)", "p_hs_tz sums to 96.1, expected 100
  * within 0.5%", "p_hs_dir row 4 sums to 3.2 but p_hs_tz row 4 to 4.19"),
  * FW_ENOMEM. */
-int fw_climate_new(const fw_climate_spec *spec, fw_climate **out, fw_climate_info *info, fw_error *err);
+fw_climate *fw_climate_new(const fw_climate_spec *spec, fw_climate_info *info, fw_error *err);
 void fw_climate_free(fw_climate *c);
 
 size_t fw_climate_n_hs(const fw_climate *c);

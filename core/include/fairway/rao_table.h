@@ -71,7 +71,7 @@ typedef struct fw_rao_table {
     char source[16];                  /* "veres", "pdstrip", "table", ... (fw_rao_source.name) */
     char ship[FW_RAO_TABLE_NAME_MAX]; /* ship name */
     double lpp_m, beam_m, draft_m;
-    double gravity_m_s2;              /* g the program used, if it says */
+    double g;                         /* gravity [m/s^2] the program used, if it says */
 } fw_rao_table;
 
 /* Allocate a table with the given grid sizes (n_speed, n_heading, n_omega

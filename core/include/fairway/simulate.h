@@ -108,12 +108,12 @@ typedef struct fw_sim_result {
 
 typedef struct fw_sim_cache fw_sim_cache;
 
-/* Validate the scenario and make its cache. FW_EINVAL naming "alpha", "tide"
+/* Validate the scenario and make its cache; NULL on failure with err filled: FW_EINVAL naming "alpha", "tide"
  * (and the tide's field), "levels" (the series' fields, or too short), "period_h", "ships", "wait_step_h", "horizon_h"
  * ("shorter than the transit (D h)"), "level_bin_m", "draft_min_m",
  * "draft_tol_m", "tonnes_per_cm", "persistence_h", "make", "omega", or the
  * transit case's fields; FW_ENOMEM. */
-int fw_sim_cache_new(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err);
+fw_sim_cache *fw_sim_cache_new(const fw_sim_scenario *s, fw_error *err);
 void fw_sim_cache_free(fw_sim_cache *c);
 /* Number of transits prepared so far (cache misses). */
 size_t fw_sim_cache_prepared(const fw_sim_cache *c);
@@ -132,9 +132,9 @@ int fw_sim_run(const fw_sim_scenario *s, fw_sim_cache *c, uint64_t seed, uint64_
  * wait_step_h and grid length (period_h + horizon_h), e.g. the scenarios of
  * a grid: fw_sim_run_draw(s, c, d) gives exactly fw_sim_run(s, c, seed,
  * replication). A draw is read-only once made and may be shared by threads.
- * Validates the scenario like fw_sim_cache_new; FW_ENOMEM. */
+ * Validates the scenario like fw_sim_cache_new; FW_ENOMEM. NULL on failure, err filled. */
 typedef struct fw_sim_draw fw_sim_draw;
-int fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_sim_draw **out, fw_error *err);
+fw_sim_draw *fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_error *err);
 void fw_sim_draw_free(fw_sim_draw *d);
 /* fw_sim_run from prepared draws; FW_EINVAL "draw" if they were made for another tide, climate or grid. */
 int fw_sim_run_draw(const fw_sim_scenario *s, fw_sim_cache *c, const fw_sim_draw *d, fw_sim_result *out,

@@ -50,12 +50,12 @@ typedef struct fw_sea_params {
 
 typedef struct fw_spectrum {
     fw_spectrum_kind kind;
-    double hs;      /* [m] */
-    double a;       /* S = a w^-5 exp(-b w^-4) [* jonswap factor] */
+    double hs_m;     /* significant wave height [m] */
+    double a;        /* S = a w^-5 exp(-b w^-4) [* jonswap factor] */
     double b;
-    double wp;      /* peak frequency [rad/s] */
-    double gamma;   /* 1 unless JONSWAP */
-    double norm;    /* JONSWAP normalisation C(gamma); 1 otherwise */
+    double wp_rad_s; /* peak frequency [rad/s] */
+    double gamma;    /* 1 unless JONSWAP */
+    double norm;     /* JONSWAP normalisation C(gamma); 1 otherwise */
 } fw_spectrum;
 
 /* Validate `p` and fill `s`. Errors (FW_EINVAL, field named in err):
