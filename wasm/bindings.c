@@ -367,6 +367,85 @@ int fwb_transit_channel_table(const double *in, int nin, const double *seg, int 
     return transit_channel(in, nin, seg, nseg, src, table_draft_m, out, nout, seg_out, omega, omega_e, hz, s_wave, sr, err);
 }
 
+/* The channel segments from seg[ns * FWB_SEG_N] (enum fwb_seg). */
+static void read_segments(const double *seg, size_t ns, fw_channel_segment *segs)
+{
+    for (size_t i = 0; i < ns; i++) {
+        const double *g = seg + i * FWB_SEG_N;
+        segs[i].length_m = g[FWB_SEG_LENGTH_M];
+        segs[i].depth_below_datum_m = g[FWB_SEG_DEPTH_BELOW_DATUM_M];
+        segs[i].bottom_width_m = g[FWB_SEG_BOTTOM_WIDTH_M];
+        segs[i].side_slope = g[FWB_SEG_SIDE_SLOPE];
+        segs[i].trench_height_m = g[FWB_SEG_TRENCH_HEIGHT_M];
+        segs[i].kind = FW_CHANNEL_AUTO;
+    }
+}
+
+/* The transfer functions of a transit: the table (read at h T0 / T for a table of draft T0 > 0 other
+ * than the ship's), else the closed form for the ship. *owned (to free) may be NULL; *use is the
+ * source to use. */
+static int make_source(const fw_rao_source *table_src, double table_draft_m, const fw_ship *ship,
+                       fw_rao_source **owned, const fw_rao_source **use, fw_error *err)
+{
+    if (table_src) {
+        *use = table_src;
+        if (table_draft_m > 0.0 && table_draft_m != ship->draft_m) {
+            /* the table's transfer functions belong to its (design) draft T0; a transit at draft T reads them
+             * at the same depth/draft ratio: depth h T0 / T (docs/report.md) */
+            *owned = fw_rao_depth_view(table_src, table_draft_m / ship->draft_m, 0.0, err);
+            if (!*owned) return err && err->code ? err->code : FW_ENOMEM;
+            *use = *owned;
+        }
+        return FW_OK;
+    }
+    fw_closed_form_ship cs = {ship->lpp_m, ship->beam_m, ship->draft_m, ship->block_coefficient, 0.0};
+    *owned = fw_rao_closed_form_new(&cs, err);
+    if (!*owned) return err && err->code ? err->code : FW_ENOMEM;
+    *use = *owned;
+    return FW_OK;
+}
+
+/* The figures of the critical segment s (index kc) and of the whole transit, in the layout fwb_out. */
+static void pack_result(const fw_transit_result *r, const fw_segment_result *s, size_t kc, double o[FWB_OUT_N])
+{
+    o[FWB_OUT_M0] = s->response.m0;
+    o[FWB_OUT_M2] = s->response.m2;
+    o[FWB_OUT_M4] = s->response.m4;
+    o[FWB_OUT_SQUAT_M] = s->squat_m;
+    o[FWB_OUT_KC_M] = s->clearance_m;
+    o[FWB_OUT_BETA_M] = s->beta_m;
+    o[FWB_OUT_P_TOUCH] = r->p_touch;
+    o[FWB_OUT_ALLOWED] = r->allowed ? 1.0 : 0.0;
+    o[FWB_OUT_MARGIN_M] = r->min_margin_m;
+    o[FWB_OUT_SIGNIFICANT_M] = s->response.significant_m;
+    o[FWB_OUT_RESONANCE_SHARE] = r->resonance_share;
+    o[FWB_OUT_WAVE_ENERGY_OUTSIDE] = r->wave_energy_outside;
+    o[FWB_OUT_WATER_DEPTH_M] = s->water_depth_m;
+    o[FWB_OUT_DURATION_S] = r->duration_s;
+    o[FWB_OUT_TZ_ENCOUNTER_S] = s->response.tz_e_s;
+    o[FWB_OUT_HAVE_EXTREME] = r->have_extreme ? 1.0 : 0.0;
+    o[FWB_OUT_EXTREME_M] = r->have_extreme ? r->extreme.eta_bar_m : 0.0;
+    o[FWB_OUT_PENETRATION_M] = r->have_extreme ? r->penetration_m : 0.0;
+    o[FWB_OUT_SQUAT_VALID] = s->squat.valid ? 1.0 : 0.0;
+    o[FWB_OUT_BLOCKAGE] = s->squat.blockage;
+    o[FWB_OUT_CRITICAL_SEGMENT] = (double)kc;
+}
+
+/* Every segment's figures in the layout fwb_segout. */
+static void pack_segments(const fw_segment_result *res, size_t ns, double *seg_out)
+{
+    for (size_t i = 0; i < ns; i++) {
+        double *q = seg_out + i * FWB_SEGOUT_N;
+        q[FWB_SEGOUT_WATER_DEPTH_M] = res[i].water_depth_m;
+        q[FWB_SEGOUT_SQUAT_M] = res[i].squat_m;
+        q[FWB_SEGOUT_KC_M] = res[i].clearance_m;
+        q[FWB_SEGOUT_BETA_M] = res[i].beta_m;
+        q[FWB_SEGOUT_P_TOUCH] = res[i].p_touch;
+        q[FWB_SEGOUT_MARGIN_M] = res[i].margin_m;
+        q[FWB_SEGOUT_ALLOWED] = res[i].allowed ? 1.0 : 0.0;
+    }
+}
+
 static int transit_channel(const double *in, int nin, const double *seg, int nseg, const fw_rao_source *table_src,
                            double table_draft_m, double *out, int nout, double *seg_out, double *omega, double *omega_e,
                            double *hz, double *s_wave, double *sr, fw_error *err)
@@ -415,15 +494,7 @@ static int transit_channel(const double *in, int nin, const double *seg, int nse
         rc = fw_error_set(err, FW_ENOMEM, "", "out of memory for a grid of %d points", n);
         goto done;
     }
-    for (size_t i = 0; i < ns; i++) {
-        const double *g = seg + i * FWB_SEG_N;
-        segs[i].length_m = g[FWB_SEG_LENGTH_M];
-        segs[i].depth_below_datum_m = g[FWB_SEG_DEPTH_BELOW_DATUM_M];
-        segs[i].bottom_width_m = g[FWB_SEG_BOTTOM_WIDTH_M];
-        segs[i].side_slope = g[FWB_SEG_SIDE_SLOPE];
-        segs[i].trench_height_m = g[FWB_SEG_TRENCH_HEIGHT_M];
-        segs[i].kind = FW_CHANNEL_AUTO;
-    }
+    read_segments(seg, ns, segs);
 
     fw_transit_case tc;
     memset(&tc, 0, sizeof tc);
@@ -437,27 +508,7 @@ static int transit_channel(const double *in, int nin, const double *seg, int nse
 
     if ((rc = fw_grid_uniform(lo, hi, nn, w, err)) != FW_OK) goto done;
     const fw_rao_source *use = NULL;
-    if (table_src) {
-        use = table_src;
-        if (table_draft_m > 0.0 && table_draft_m != ship.draft_m) {
-            /* the table's transfer functions belong to its (design) draft T0; a transit at draft T reads them
-             * at the same depth/draft ratio: depth h T0 / T (docs/report.md) */
-            src = fw_rao_depth_view(table_src, table_draft_m / ship.draft_m, 0.0, err);
-            if (!src) {
-                rc = err && err->code ? err->code : FW_ENOMEM;
-                goto done;
-            }
-            use = src;
-        }
-    } else {
-        fw_closed_form_ship cs = {ship.lpp_m, ship.beam_m, ship.draft_m, ship.block_coefficient, 0.0};
-        src = fw_rao_closed_form_new(&cs, err);
-        if (!src) {
-            rc = err && err->code ? err->code : FW_ENOMEM;
-            goto done;
-        }
-        use = src;
-    }
+    if ((rc = make_source(table_src, table_draft_m, &ship, &src, &use, err)) != FW_OK) goto done;
     t = fw_transit_new(&tc, use, w, nn, err);
     if (!t) {
         rc = err && err->code ? err->code : FW_ENOMEM;
@@ -469,27 +520,7 @@ static int transit_channel(const double *in, int nin, const double *seg, int nse
     const fw_segment_result *s = &res[kc];
 
     double o[FWB_OUT_N] = {0};
-    o[FWB_OUT_M0] = s->response.m0;
-    o[FWB_OUT_M2] = s->response.m2;
-    o[FWB_OUT_M4] = s->response.m4;
-    o[FWB_OUT_SQUAT_M] = s->squat_m;
-    o[FWB_OUT_KC_M] = s->clearance_m;
-    o[FWB_OUT_BETA_M] = s->beta_m;
-    o[FWB_OUT_P_TOUCH] = r.p_touch;
-    o[FWB_OUT_ALLOWED] = r.allowed ? 1.0 : 0.0;
-    o[FWB_OUT_MARGIN_M] = r.min_margin_m;
-    o[FWB_OUT_SIGNIFICANT_M] = s->response.significant_m;
-    o[FWB_OUT_RESONANCE_SHARE] = r.resonance_share;
-    o[FWB_OUT_WAVE_ENERGY_OUTSIDE] = r.wave_energy_outside;
-    o[FWB_OUT_WATER_DEPTH_M] = s->water_depth_m;
-    o[FWB_OUT_DURATION_S] = r.duration_s;
-    o[FWB_OUT_TZ_ENCOUNTER_S] = s->response.tz_e_s;
-    o[FWB_OUT_HAVE_EXTREME] = r.have_extreme ? 1.0 : 0.0;
-    o[FWB_OUT_EXTREME_M] = r.have_extreme ? r.extreme.eta_bar_m : 0.0;
-    o[FWB_OUT_PENETRATION_M] = r.have_extreme ? r.penetration_m : 0.0;
-    o[FWB_OUT_SQUAT_VALID] = s->squat.valid ? 1.0 : 0.0;
-    o[FWB_OUT_BLOCKAGE] = s->squat.blockage;
-    o[FWB_OUT_CRITICAL_SEGMENT] = (double)kc;
+    pack_result(&r, s, kc, o);
 
     if (omega_e || hz || sr) {
         const fw_transit_tf *tf = fw_transit_segment_tf(t, kc);
@@ -507,17 +538,7 @@ static int transit_channel(const double *in, int nin, const double *seg, int nse
     }
     if (s_wave) fw_spectrum_eval_n(&sea, w, s_wave, nn);
     if (omega) memcpy(omega, w, nn * sizeof *w);
-    if (seg_out)
-        for (size_t i = 0; i < ns; i++) {
-            double *q = seg_out + i * FWB_SEGOUT_N;
-            q[FWB_SEGOUT_WATER_DEPTH_M] = res[i].water_depth_m;
-            q[FWB_SEGOUT_SQUAT_M] = res[i].squat_m;
-            q[FWB_SEGOUT_KC_M] = res[i].clearance_m;
-            q[FWB_SEGOUT_BETA_M] = res[i].beta_m;
-            q[FWB_SEGOUT_P_TOUCH] = res[i].p_touch;
-            q[FWB_SEGOUT_MARGIN_M] = res[i].margin_m;
-            q[FWB_SEGOUT_ALLOWED] = res[i].allowed ? 1.0 : 0.0;
-        }
+    if (seg_out) pack_segments(res, ns, seg_out);
     memcpy(out, o, sizeof o);
     rc = FW_OK;
 done:

@@ -328,18 +328,124 @@ static int base_segments(const fw_transit_case *c, base_segment *b, fw_error *er
     return FW_OK;
 }
 
-int fw_policy_compute(const fw_transit_case *c, fw_rao_factory make, void *make_ctx, const fw_policy_grid *grid,
-                      double alpha, const double *omega, size_t n, fw_policy_cell *cells, fw_error *err)
+/* The figures of the whole transit and its critical segment. */
+static void cell_from_transit(fw_policy_cell *cl, const fw_transit_result *r, const fw_segment_result *cr)
 {
-    if (!c || !make || !grid || !omega || !cells) return fw_error_set(err, FW_EINVAL, NULL, "policy: NULL argument");
+    cl->allowed = r->allowed;
+    cl->p_touch = r->p_touch;
+    cl->critical_segment = r->critical_segment;
+    cl->water_depth_m = cr->water_depth_m;
+    cl->squat_m = cr->squat_m;
+    cl->clearance_m = cr->clearance_m;
+    cl->beta_m = cr->beta_m;
+    cl->margin_m = cr->margin_m;
+    cl->significant_motion_m = cr->response.significant_m;
+    cl->resonance_share = r->resonance_share;
+    cl->wave_energy_outside = r->wave_energy_outside;
+}
+
+/* A case whose draft plus squat reach the bed: not allowed, touching for certain, the segment with
+ * the least clearance critical, no wave figures. */
+static void cell_no_clearance(fw_policy_cell *cl, const base_segment *bs, size_t m)
+{
+    size_t k = 0;
+    for (size_t q = 1; q < m; q++)
+        if (bs[q].clearance_m < bs[k].clearance_m) k = q;
+    cl->flags |= FW_POLICY_NO_CLEARANCE;
+    cl->allowed = 0;
+    cl->p_touch = 1.0;
+    cl->critical_segment = k;
+    cl->water_depth_m = bs[k].depth_m;
+    cl->squat_m = bs[k].squat_m;
+    cl->clearance_m = bs[k].clearance_m;
+    cl->beta_m = NAN;
+    cl->margin_m = NAN;
+    cl->significant_motion_m = NAN;
+    cl->resonance_share = NAN;
+    cl->wave_energy_outside = NAN;
+}
+
+/* The guideline decisions of a cell (docs/policy.md): PIANC depth/draft ratio of the shallowest
+ * segment, USACE wave allowance in every segment. */
+static void cell_guidelines(fw_policy_cell *cl, double pianc_ratio, double usace_factor, double hs, const policy *p,
+                            const base_segment *bs, size_t m, double T)
+{
+    cl->pianc_depth_ratio = pianc_ratio;
+    cl->usace_factor = usace_factor;
+    cl->usace_allowance_m = cl->usace_factor * hs;
+    cl->pianc_allowed = p->min_depth_m / T >= cl->pianc_depth_ratio;
+    cl->usace_allowed = 1;
+    for (size_t q = 0; q < m; q++)
+        if (!(bs[q].clearance_m >= cl->usace_allowance_m)) cl->usace_allowed = 0;
+    cl->usace_depth_ratio = (T + cl->squat_m + cl->usace_allowance_m) / T;
+}
+
+/* Required depth of a cell: the offset of the water level at which the case becomes allowed,
+ * searched between no clearance and cap x T (docs/policy.md). */
+static int cell_required_depth(fw_policy_cell *cl, const policy *p, const fw_transit_case *tc, const fw_rao_source *src,
+                               const fw_spectrum *s, double T, double cap, double dtol, double phi0, fw_error *err)
+{
+    depth_ctx dc = {p, *tc, src, s};
+    fw_error e2 = {0};
+    search sr;
+    search_init(&sr, depth_trial, &dc, &e2);
+    int outcome = NONE_ALLOWED;
+    double xlo = T - p->min_depth_m, xhi = cap * T - p->min_depth_m;
+    if (xhi < xlo) xhi = xlo;
+    int rc = boundary_search(&sr, xlo, xhi, -phi0, dtol, &outcome);
+    if (rc == FW_EDOMAIN) {
+        cl->flags |= FW_POLICY_DEPTH_OUT_OF_RANGE;
+    } else if (rc) {
+        if (err) *err = e2;
+        return rc;
+    } else if (outcome == FOUND || outcome == ALL_ALLOWED) {
+        /* ALL_ALLOWED cannot happen: at xlo the shallowest segment has no clearance */
+        cl->required_depth_m = sr.ok.crit_depth_m;
+        cl->required_depth_ratio = sr.ok.crit_depth_m / T;
+        cl->required_water_level_m = p->c->water_level_m + sr.ok_x;
+    } else {
+        cl->flags |= FW_POLICY_DEPTH_NOT_FOUND;
+    }
+    return FW_OK;
+}
+
+/* Largest admissible draft of a cell, searched in x = -draft over [draft_min_m, draft_max_m]. */
+static int cell_max_draft(fw_policy_cell *cl, const policy *p, const fw_transit_case *tc, const fw_spectrum *s,
+                          const fw_policy_grid *grid, double T, double ttol, double phi0, fw_error *err)
+{
+    draft_ctx dc = {p, *tc, s};
+    fw_error e2 = {0};
+    search sr;
+    search_init(&sr, draft_trial, &dc, &e2);
+    int outcome = NONE_ALLOWED;
+    int rc = boundary_search(&sr, -grid->draft_max_m, -grid->draft_min_m, -(T + phi0), ttol, &outcome);
+    if (rc == FW_EDOMAIN) {
+        cl->flags |= FW_POLICY_DRAFT_OUT_OF_RANGE;
+    } else if (rc) {
+        if (err) *err = e2;
+        return rc;
+    } else if (outcome == FOUND) {
+        cl->max_draft_m = -sr.ok_x;
+    } else if (outcome == ALL_ALLOWED) {
+        cl->max_draft_m = grid->draft_max_m;
+        cl->flags |= FW_POLICY_DRAFT_ALL_ALLOWED;
+    } else {
+        cl->flags |= FW_POLICY_DRAFT_NONE_ALLOWED;
+    }
+    return FW_OK;
+}
+
+/* The arguments of fw_policy_compute: probability, grid, ship, channel, water level, and the ship
+ * at draft_max_m when the largest draft is wanted. */
+static int check_inputs(const fw_transit_case *c, const fw_policy_grid *grid, double alpha, int want_draft,
+                        fw_error *err)
+{
     if (!(alpha > 0.0 && alpha < 1.0)) return fw_error_set(err, FW_EINVAL, "alpha", "must be in (0, 1), got %g", alpha);
     int rc;
     if ((rc = check_grid(grid, err))) return rc;
     if ((rc = fw_ship_validate(&c->ship, err))) return rc;
     if ((rc = fw_channel_validate(&c->channel, err))) return rc;
     if (!isfinite(c->water_level_m)) return fw_error_set(err, FW_EINVAL, "water_level_m", "must be finite");
-    const int want_draft = (grid->what == 0 || (grid->what & FW_POLICY_MAX_DRAFT)) && grid->draft_max_m > 0.0;
-    const int want_depth = grid->what == 0 || (grid->what & FW_POLICY_REQUIRED_DEPTH);
     if (want_draft) {
         fw_ship s = c->ship;
         s.draft_m = grid->draft_max_m;
@@ -347,6 +453,17 @@ int fw_policy_compute(const fw_transit_case *c, fw_rao_factory make, void *make_
         if (fw_ship_validate(&s, &e))
             return fw_error_set(err, FW_EINVAL, "draft_max_m", "the ship with this draft is invalid: %s", e.message);
     }
+    return FW_OK;
+}
+
+int fw_policy_compute(const fw_transit_case *c, fw_rao_factory make, void *make_ctx, const fw_policy_grid *grid,
+                      double alpha, const double *omega, size_t n, fw_policy_cell *cells, fw_error *err)
+{
+    if (!c || !make || !grid || !omega || !cells) return fw_error_set(err, FW_EINVAL, NULL, "policy: NULL argument");
+    int rc;
+    const int want_draft = (grid->what == 0 || (grid->what & FW_POLICY_MAX_DRAFT)) && grid->draft_max_m > 0.0;
+    const int want_depth = grid->what == 0 || (grid->what & FW_POLICY_REQUIRED_DEPTH);
+    if ((rc = check_inputs(c, grid, alpha, want_draft, err))) return rc;
     const double T = c->ship.draft_m;
     const double dtol = grid->depth_tol_m > 0.0 ? grid->depth_tol_m : DEFAULT_TOL_M;
     const double ttol = grid->draft_tol_m > 0.0 ? grid->draft_tol_m : DEFAULT_TOL_M;
@@ -408,74 +525,19 @@ int fw_policy_compute(const fw_transit_case *c, fw_rao_factory make, void *make_
                 if (tb) {
                     fw_transit_result r;
                     if ((rc = fw_transit_assess_ex(tb, s, alpha, FW_TRANSIT_NO_EXTREME, &r, p.segs, err))) goto done;
-                    const fw_segment_result *cr = &p.segs[r.critical_segment];
-                    cl->allowed = r.allowed;
-                    cl->p_touch = r.p_touch;
-                    cl->critical_segment = r.critical_segment;
-                    cl->water_depth_m = cr->water_depth_m;
-                    cl->squat_m = cr->squat_m;
-                    cl->clearance_m = cr->clearance_m;
-                    cl->beta_m = cr->beta_m;
-                    cl->margin_m = cr->margin_m;
-                    cl->significant_motion_m = cr->response.significant_m;
-                    cl->resonance_share = r.resonance_share;
-                    cl->wave_energy_outside = r.wave_energy_outside;
+                    cell_from_transit(cl, &r, &p.segs[r.critical_segment]);
                     phi0 = r.min_margin_m;
                 } else {
-                    size_t k = 0;
-                    for (size_t q = 1; q < m; q++)
-                        if (bs[q].clearance_m < bs[k].clearance_m) k = q;
-                    cl->flags |= FW_POLICY_NO_CLEARANCE;
-                    cl->allowed = 0;
-                    cl->p_touch = 1.0;
-                    cl->critical_segment = k;
-                    cl->water_depth_m = bs[k].depth_m;
-                    cl->squat_m = bs[k].squat_m;
-                    cl->clearance_m = bs[k].clearance_m;
-                    cl->beta_m = NAN;
-                    cl->margin_m = NAN;
-                    cl->significant_motion_m = NAN;
-                    cl->resonance_share = NAN;
-                    cl->wave_energy_outside = NAN;
+                    cell_no_clearance(cl, bs, m);
                     phi0 = no_clearance_proxy(&p, 0.0, T);
                 }
                 cl->beta_over_hs = cl->beta_m / hs;
-
-                /* guidelines */
-                cl->pianc_depth_ratio = gl[2 * i];
-                cl->usace_factor = gl[2 * i + 1];
-                cl->usace_allowance_m = cl->usace_factor * hs;
-                cl->pianc_allowed = p.min_depth_m / T >= cl->pianc_depth_ratio;
-                cl->usace_allowed = 1;
-                for (size_t q = 0; q < m; q++)
-                    if (!(bs[q].clearance_m >= cl->usace_allowance_m)) cl->usace_allowed = 0;
-                cl->usace_depth_ratio = (T + cl->squat_m + cl->usace_allowance_m) / T;
+                cell_guidelines(cl, gl[2 * i], gl[2 * i + 1], hs, &p, bs, m, T);
 
                 /* required depth: offset of the water level */
                 cl->required_depth_ratio = cl->required_depth_m = cl->required_water_level_m = NAN;
                 if (want_depth) {
-                    depth_ctx dc = {&p, tc, src, s};
-                    fw_error e2 = {0};
-                    search sr;
-                    search_init(&sr, depth_trial, &dc, &e2);
-                    int outcome = NONE_ALLOWED;
-                    double xlo = T - p.min_depth_m, xhi = cap * T - p.min_depth_m;
-                    if (xhi < xlo) xhi = xlo;
-                    rc = boundary_search(&sr, xlo, xhi, -phi0, dtol, &outcome);
-                    if (rc == FW_EDOMAIN) {
-                        cl->flags |= FW_POLICY_DEPTH_OUT_OF_RANGE;
-                    } else if (rc) {
-                        if (err) *err = e2;
-                        goto done;
-                    } else if (outcome == FOUND || outcome == ALL_ALLOWED) {
-                        /* ALL_ALLOWED cannot happen: at xlo the shallowest segment has no clearance */
-                        cl->required_depth_m = sr.ok.crit_depth_m;
-                        cl->required_depth_ratio = sr.ok.crit_depth_m / T;
-                        cl->required_water_level_m = c->water_level_m + sr.ok_x;
-                    } else {
-                        cl->flags |= FW_POLICY_DEPTH_NOT_FOUND;
-                    }
-                    rc = FW_OK;
+                    if ((rc = cell_required_depth(cl, &p, &tc, src, s, T, cap, dtol, phi0, err))) goto done;
                 } else {
                     cl->flags |= FW_POLICY_DEPTH_SKIPPED;
                 }
@@ -483,26 +545,7 @@ int fw_policy_compute(const fw_transit_case *c, fw_rao_factory make, void *make_
                 /* largest admissible draft: x = -draft */
                 cl->max_draft_m = NAN;
                 if (want_draft) {
-                    draft_ctx dc = {&p, tc, s};
-                    fw_error e2 = {0};
-                    search sr;
-                    search_init(&sr, draft_trial, &dc, &e2);
-                    int outcome = NONE_ALLOWED;
-                    rc = boundary_search(&sr, -grid->draft_max_m, -grid->draft_min_m, -(T + phi0), ttol, &outcome);
-                    if (rc == FW_EDOMAIN) {
-                        cl->flags |= FW_POLICY_DRAFT_OUT_OF_RANGE;
-                    } else if (rc) {
-                        if (err) *err = e2;
-                        goto done;
-                    } else if (outcome == FOUND) {
-                        cl->max_draft_m = -sr.ok_x;
-                    } else if (outcome == ALL_ALLOWED) {
-                        cl->max_draft_m = grid->draft_max_m;
-                        cl->flags |= FW_POLICY_DRAFT_ALL_ALLOWED;
-                    } else {
-                        cl->flags |= FW_POLICY_DRAFT_NONE_ALLOWED;
-                    }
-                    rc = FW_OK;
+                    if ((rc = cell_max_draft(cl, &p, &tc, s, grid, T, ttol, phi0, err))) goto done;
                 } else {
                     cl->flags |= FW_POLICY_DRAFT_SKIPPED;
                 }

@@ -537,9 +537,180 @@ static int cell_number(csv_cell c, double *v)
 
 #define CSV_COLS 4
 
+static const char *const csv_names[CSV_COLS] = {"station", "x_m", "y_m", "z_m"};
+
+/* The rows read so far, grouped by station (consecutive rows of one label). */
+typedef struct csv_rows {
+    double *x, *y, *z;  /* x per station; y, z per point */
+    size_t *np;         /* points per station */
+    size_t *stline;     /* file line of each station's first row */
+    csv_cell *labels;   /* station labels, in file order */
+    size_t nst, npts;
+} csv_rows;
+
+/* The comma-separated cells of one line (at most 8), trimmed. */
+static int split_cells(const char *ls, size_t ln, size_t line, csv_cell c[8], int *k_out, fw_error *err)
+{
+    int k = 0;
+    size_t b = 0;
+    for (size_t i = 0; i <= ln; i++) {
+        if (i == ln || ls[i] == ',') {
+            if (k >= 8)
+                return fw_error_set(err, FW_EINVAL, "file", "line %zu: too many columns (expected station,x_m,y_m,z_m)", line);
+            c[k++] = cell_trim(ls + b, i - b);
+            b = i + 1;
+        }
+    }
+    *k_out = k;
+    return FW_OK;
+}
+
+/* The header row: each of station, x_m, y_m, z_m once, in any order, nothing else. */
+static int read_header_row(const csv_cell *c, int k, size_t line, int col[CSV_COLS], fw_error *err)
+{
+    for (int j = 0; j < k; j++) {
+        int found = -1;
+        for (int q = 0; q < CSV_COLS; q++)
+            if (cell_eq(c[j], csv_names[q])) found = q;
+        if (found < 0)
+            return fw_error_set(err, FW_EINVAL, "file", "line %zu: unknown column '%.*s' (expected station,x_m,y_m,z_m)",
+                                line, (int)(c[j].n > 40 ? 40 : c[j].n), c[j].s);
+        if (col[found] >= 0)
+            return fw_error_set(err, FW_EINVAL, "file", "line %zu: column '%s' given twice", line, csv_names[found]);
+        col[found] = j;
+    }
+    for (int q = 0; q < CSV_COLS; q++)
+        if (col[q] < 0)
+            return fw_error_set(err, FW_EINVAL, "file", "line %zu: the header has no column '%s' (expected station,x_m,y_m,z_m)",
+                                line, csv_names[q]);
+    return FW_OK;
+}
+
+/* One data row: finite numbers, a non-empty label; a new label starts a station (labels may not
+ * come back), the rows of a station share its x_m. */
+static int add_row(csv_rows *R, const csv_cell *c, const int col[CSV_COLS], size_t line, fw_error *err)
+{
+    double v[CSV_COLS];
+    for (int q = 1; q < CSV_COLS; q++)
+        if (!cell_number(c[col[q]], &v[q]))
+            return fw_error_set(err, FW_EINVAL, csv_names[q], "line %zu: %s is not a finite number: '%.*s'", line, csv_names[q],
+                                (int)(c[col[q]].n > 40 ? 40 : c[col[q]].n), c[col[q]].s);
+    csv_cell lab = c[col[0]];
+    if (lab.n == 0) return fw_error_set(err, FW_EINVAL, "station", "line %zu: empty station label", line);
+    size_t nst = R->nst;
+    int same = nst > 0 && R->labels[nst - 1].n == lab.n && memcmp(R->labels[nst - 1].s, lab.s, lab.n) == 0;
+    if (!same) {
+        for (size_t s = 0; s < nst; s++)
+            if (R->labels[s].n == lab.n && memcmp(R->labels[s].s, lab.s, lab.n) == 0)
+                return fw_error_set(err, FW_EINVAL, "station",
+                                    "line %zu: station '%.*s' appears again after other stations (its rows must be consecutive; first at line %zu)",
+                                    line, (int)(lab.n > 40 ? 40 : lab.n), lab.s, R->stline[s]);
+        R->labels[nst] = lab;
+        R->stline[nst] = line;
+        R->x[nst] = v[1];
+        R->np[nst] = 0;
+        R->nst = ++nst;
+    } else if (v[1] != R->x[nst - 1]) {
+        return fw_error_set(err, FW_EINVAL, "x_m", "line %zu: station '%.*s' has x_m = %g here but %g at line %zu (one x per station)",
+                            line, (int)(lab.n > 40 ? 40 : lab.n), lab.s, v[1], R->x[nst - 1], R->stline[nst - 1]);
+    }
+    R->y[R->npts] = v[2];
+    R->z[R->npts] = v[3];
+    R->npts++;
+    R->np[nst - 1]++;
+    return FW_OK;
+}
+
+/* At least 2 stations running monotonically (either way; *desc: forward to aft), each with at
+ * least 2 points. */
+static int check_stations(const csv_rows *R, int *desc_out, fw_error *err)
+{
+    const double *x = R->x;
+    const csv_cell *labels = R->labels;
+    size_t nst = R->nst;
+    if (nst < 2) return fw_error_set(err, FW_EINVAL, "station", "need at least 2 stations, found %zu", nst);
+    /* stations may run aft -> forward or forward -> aft, but monotonically */
+    int desc = x[1] < x[0];
+    for (size_t s = 1; s < nst; s++) {
+        int ok = desc ? x[s] < x[s - 1] : x[s] > x[s - 1];
+        if (!ok)
+            return fw_error_set(err, FW_EINVAL, "x_m",
+                                "line %zu: stations out of order: station '%.*s' at x_m = %g after station '%.*s' at x_m = %g (stations must run monotonically %s)",
+                                R->stline[s], (int)(labels[s].n > 40 ? 40 : labels[s].n), labels[s].s, x[s],
+                                (int)(labels[s - 1].n > 40 ? 40 : labels[s - 1].n), labels[s - 1].s, x[s - 1],
+                                desc ? "forward to aft, as the first two" : "aft to forward, as the first two");
+    }
+    for (size_t s = 0; s < nst; s++)
+        if (R->np[s] < 2)
+            return fw_error_set(err, FW_EINVAL, "station", "line %zu: station '%.*s' has %zu point, needs at least 2",
+                                R->stline[s], (int)(labels[s].n > 40 ? 40 : labels[s].n), labels[s].s, R->np[s]);
+    *desc_out = desc;
+    return FW_OK;
+}
+
+/* Reverse the station order (points within a station keep theirs); labels[] keeps the file order. */
+static int reverse_stations(csv_rows *R, fw_error *err)
+{
+    size_t nst = R->nst, npts = R->npts;
+    double *x = R->x, *y = R->y, *z = R->z;
+    size_t *np = R->np, *stline = R->stline;
+    double *y2 = malloc(npts * sizeof *y2), *z2 = malloc(npts * sizeof *z2);
+    if (!y2 || !z2) {
+        free(y2);
+        free(z2);
+        return fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
+    }
+    size_t q = 0, end = npts;
+    for (size_t s = nst; s-- > 0;) {
+        size_t b0 = end - np[s];
+        /* station s occupies [b0, end) in the original */
+        memcpy(y2 + q, y + b0, np[s] * sizeof *y2);
+        memcpy(z2 + q, z + b0, np[s] * sizeof *z2);
+        q += np[s];
+        end = b0;
+    }
+    memcpy(y, y2, npts * sizeof *y);
+    memcpy(z, z2, npts * sizeof *z);
+    free(y2);
+    free(z2);
+    for (size_t s = 0; s < nst / 2; s++) {
+        double tx = x[s];
+        x[s] = x[nst - 1 - s];
+        x[nst - 1 - s] = tx;
+        size_t tn = np[s];
+        np[s] = np[nst - 1 - s];
+        np[nst - 1 - s] = tn;
+        size_t tl = stline[s];
+        stline[s] = stline[nst - 1 - s];
+        stline[nst - 1 - s] = tl;
+    }
+    return FW_OK;
+}
+
+/* Name the station of a fw_hull_from_offsets error by its file line and label:
+ * "station I (" -> "line N: station 'LABEL' (". */
+static void name_station(const csv_rows *R, int desc, fw_error *err)
+{
+    size_t si, nst = R->nst;
+    int used = 0;
+    if (sscanf(err->message, "station %zu (%n", &si, &used) == 1 && used > 0 && si < nst) {
+        size_t lab = desc ? nst - 1 - si : si; /* labels[] kept the file order */
+        char m[FW_ERROR_MESSAGE_MAX];
+        int k = snprintf(m, sizeof m, "line %zu: station '%.*s' (", R->stline[si],
+                         (int)(R->labels[lab].n > 40 ? 40 : R->labels[lab].n), R->labels[lab].s);
+        if (k > 0 && (size_t)k < sizeof m) {
+            const char *rest = err->message + used;
+            size_t room = sizeof m - (size_t)k - 1, len0 = strlen(rest);
+            if (len0 > room) len0 = room;
+            memcpy(m + k, rest, len0);
+            m[(size_t)k + len0] = '\0';
+            memcpy(err->message, m, sizeof m);
+        }
+    }
+}
+
 fw_hull *fw_hull_from_csv(const char *text, size_t len, double lpp_m, fw_error *err)
 {
-    static const char *const names[CSV_COLS] = {"station", "x_m", "y_m", "z_m"};
     if (!text) {
         fw_error_set(err, FW_EINVAL, "file", "no text");
         return NULL;
@@ -547,15 +718,17 @@ fw_hull *fw_hull_from_csv(const char *text, size_t len, double lpp_m, fw_error *
     size_t nrows_max = 1;
     for (size_t i = 0; i < len; i++)
         if (text[i] == '\n') nrows_max++;
-    double *x = malloc(nrows_max * sizeof *x), *y = malloc(nrows_max * sizeof *y), *z = malloc(nrows_max * sizeof *z);
-    size_t *np = malloc(nrows_max * sizeof *np);
-    size_t *stline = malloc(nrows_max * sizeof *stline);
-    csv_cell *labels = malloc(nrows_max * sizeof *labels);
+    csv_rows R = {0};
+    R.x = malloc(nrows_max * sizeof *R.x);
+    R.y = malloc(nrows_max * sizeof *R.y);
+    R.z = malloc(nrows_max * sizeof *R.z);
+    R.np = malloc(nrows_max * sizeof *R.np);
+    R.stline = malloc(nrows_max * sizeof *R.stline);
+    R.labels = malloc(nrows_max * sizeof *R.labels);
     fw_hull *h = NULL;
-    size_t nst = 0, npts = 0;
     int col[CSV_COLS] = {-1, -1, -1, -1};
-    int header = 0, ncol = 0;
-    if (!x || !y || !z || !np || !stline || !labels) {
+    int header = 0, ncol = 0, desc = 0;
+    if (!R.x || !R.y || !R.z || !R.np || !R.stline || !R.labels) {
         fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
         goto done;
     }
@@ -571,39 +744,9 @@ fw_hull *fw_hull_from_csv(const char *text, size_t len, double lpp_m, fw_error *
         if (whole.n == 0 || whole.s[0] == '#') continue;
         csv_cell c[8];
         int k = 0;
-        size_t b = 0;
-        for (size_t i = 0; i <= ln; i++) {
-            if (i == ln || ls[i] == ',') {
-                if (k >= 8) {
-                    fw_error_set(err, FW_EINVAL, "file", "line %zu: too many columns (expected station,x_m,y_m,z_m)", line);
-                    goto done;
-                }
-                c[k++] = cell_trim(ls + b, i - b);
-                b = i + 1;
-            }
-        }
+        if (split_cells(ls, ln, line, c, &k, err)) goto done;
         if (!header) {
-            for (int j = 0; j < k; j++) {
-                int found = -1;
-                for (int q = 0; q < CSV_COLS; q++)
-                    if (cell_eq(c[j], names[q])) found = q;
-                if (found < 0) {
-                    fw_error_set(err, FW_EINVAL, "file", "line %zu: unknown column '%.*s' (expected station,x_m,y_m,z_m)",
-                                 line, (int)(c[j].n > 40 ? 40 : c[j].n), c[j].s);
-                    goto done;
-                }
-                if (col[found] >= 0) {
-                    fw_error_set(err, FW_EINVAL, "file", "line %zu: column '%s' given twice", line, names[found]);
-                    goto done;
-                }
-                col[found] = j;
-            }
-            for (int q = 0; q < CSV_COLS; q++)
-                if (col[q] < 0) {
-                    fw_error_set(err, FW_EINVAL, "file", "line %zu: the header has no column '%s' (expected station,x_m,y_m,z_m)",
-                                 line, names[q]);
-                    goto done;
-                }
+            if (read_header_row(c, k, line, col, err)) goto done;
             header = 1;
             ncol = k;
             continue;
@@ -612,128 +755,22 @@ fw_hull *fw_hull_from_csv(const char *text, size_t len, double lpp_m, fw_error *
             fw_error_set(err, FW_EINVAL, "file", "line %zu: expected %d columns as in the header, found %d", line, ncol, k);
             goto done;
         }
-        double v[CSV_COLS];
-        for (int q = 1; q < CSV_COLS; q++)
-            if (!cell_number(c[col[q]], &v[q])) {
-                fw_error_set(err, FW_EINVAL, names[q], "line %zu: %s is not a finite number: '%.*s'", line, names[q],
-                             (int)(c[col[q]].n > 40 ? 40 : c[col[q]].n), c[col[q]].s);
-                goto done;
-            }
-        csv_cell lab = c[col[0]];
-        if (lab.n == 0) {
-            fw_error_set(err, FW_EINVAL, "station", "line %zu: empty station label", line);
-            goto done;
-        }
-        int same = nst > 0 && labels[nst - 1].n == lab.n && memcmp(labels[nst - 1].s, lab.s, lab.n) == 0;
-        if (!same) {
-            for (size_t s = 0; s < nst; s++)
-                if (labels[s].n == lab.n && memcmp(labels[s].s, lab.s, lab.n) == 0) {
-                    fw_error_set(err, FW_EINVAL, "station",
-                                 "line %zu: station '%.*s' appears again after other stations (its rows must be consecutive; first at line %zu)",
-                                 line, (int)(lab.n > 40 ? 40 : lab.n), lab.s, stline[s]);
-                    goto done;
-                }
-            labels[nst] = lab;
-            stline[nst] = line;
-            x[nst] = v[1];
-            np[nst] = 0;
-            nst++;
-        } else if (v[1] != x[nst - 1]) {
-            fw_error_set(err, FW_EINVAL, "x_m", "line %zu: station '%.*s' has x_m = %g here but %g at line %zu (one x per station)",
-                         line, (int)(lab.n > 40 ? 40 : lab.n), lab.s, v[1], x[nst - 1], stline[nst - 1]);
-            goto done;
-        }
-        y[npts] = v[2];
-        z[npts] = v[3];
-        npts++;
-        np[nst - 1]++;
+        if (add_row(&R, c, col, line, err)) goto done;
     }
     if (!header) {
         fw_error_set(err, FW_EINVAL, "file", "no header row (expected station,x_m,y_m,z_m)");
         goto done;
     }
-    if (nst < 2) {
-        fw_error_set(err, FW_EINVAL, "station", "need at least 2 stations, found %zu", nst);
-        goto done;
-    }
-    /* stations may run aft -> forward or forward -> aft, but monotonically */
-    int desc = x[1] < x[0];
-    for (size_t s = 1; s < nst; s++) {
-        int ok = desc ? x[s] < x[s - 1] : x[s] > x[s - 1];
-        if (!ok) {
-            fw_error_set(err, FW_EINVAL, "x_m",
-                         "line %zu: stations out of order: station '%.*s' at x_m = %g after station '%.*s' at x_m = %g (stations must run monotonically %s)",
-                         stline[s], (int)(labels[s].n > 40 ? 40 : labels[s].n), labels[s].s, x[s],
-                         (int)(labels[s - 1].n > 40 ? 40 : labels[s - 1].n), labels[s - 1].s, x[s - 1],
-                         desc ? "forward to aft, as the first two" : "aft to forward, as the first two");
-            goto done;
-        }
-    }
-    for (size_t s = 0; s < nst; s++)
-        if (np[s] < 2) {
-            fw_error_set(err, FW_EINVAL, "station", "line %zu: station '%.*s' has %zu point, needs at least 2", stline[s],
-                         (int)(labels[s].n > 40 ? 40 : labels[s].n), labels[s].s, np[s]);
-            goto done;
-        }
-    if (desc) { /* reverse the station order (points within a station keep theirs) */
-        double *y2 = malloc(npts * sizeof *y2), *z2 = malloc(npts * sizeof *z2);
-        if (!y2 || !z2) {
-            free(y2);
-            free(z2);
-            fw_error_set(err, FW_ENOMEM, NULL, "out of memory");
-            goto done;
-        }
-        size_t q = 0, end = npts;
-        for (size_t s = nst; s-- > 0;) {
-            size_t b0 = end - np[s];
-            /* station s occupies [b0, end) in the original */
-            memcpy(y2 + q, y + b0, np[s] * sizeof *y2);
-            memcpy(z2 + q, z + b0, np[s] * sizeof *z2);
-            q += np[s];
-            end = b0;
-        }
-        memcpy(y, y2, npts * sizeof *y);
-        memcpy(z, z2, npts * sizeof *z);
-        free(y2);
-        free(z2);
-        for (size_t s = 0; s < nst / 2; s++) {
-            double tx = x[s];
-            x[s] = x[nst - 1 - s];
-            x[nst - 1 - s] = tx;
-            size_t tn = np[s];
-            np[s] = np[nst - 1 - s];
-            np[nst - 1 - s] = tn;
-            size_t tl = stline[s];
-            stline[s] = stline[nst - 1 - s];
-            stline[nst - 1 - s] = tl;
-        }
-    }
-    h = fw_hull_from_offsets(nst, x, np, y, z, lpp_m, err);
-    if (!h && err && err->message[0]) {
-        /* name the station by its file line and label: "station I (" -> "line N: station 'LABEL' (" */
-        size_t si;
-        int used = 0;
-        if (sscanf(err->message, "station %zu (%n", &si, &used) == 1 && used > 0 && si < nst) {
-            size_t lab = desc ? nst - 1 - si : si; /* labels[] kept the file order */
-            char m[FW_ERROR_MESSAGE_MAX];
-            int k = snprintf(m, sizeof m, "line %zu: station '%.*s' (", stline[si],
-                             (int)(labels[lab].n > 40 ? 40 : labels[lab].n), labels[lab].s);
-            if (k > 0 && (size_t)k < sizeof m) {
-                const char *rest = err->message + used;
-                size_t room = sizeof m - (size_t)k - 1, len0 = strlen(rest);
-                if (len0 > room) len0 = room;
-                memcpy(m + k, rest, len0);
-                m[(size_t)k + len0] = '\0';
-                memcpy(err->message, m, sizeof m);
-            }
-        }
-    }
+    if (check_stations(&R, &desc, err)) goto done;
+    if (desc && reverse_stations(&R, err)) goto done;
+    h = fw_hull_from_offsets(R.nst, R.x, R.np, R.y, R.z, lpp_m, err);
+    if (!h && err && err->message[0]) name_station(&R, desc, err);
 done:
-    free(x);
-    free(y);
-    free(z);
-    free(np);
-    free(stline);
-    free(labels);
+    free(R.x);
+    free(R.y);
+    free(R.z);
+    free(R.np);
+    free(R.stline);
+    free(R.labels);
     return h;
 }

@@ -250,10 +250,15 @@ fail:
     return rc ? rc : FW_EINVAL;
 }
 
-int fw_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *grid, fw_rao_table **out, int *flags,
-                     fw_strip_info *info, fw_error *err)
+/* The ship's figures a computation uses, its defaults applied (draft T, length L, density, gravity,
+ * pitch radius of gyration, height of the centre of gravity above base). */
+typedef struct strip_setup {
+    double T, L, rho, g, kyy, kg;
+} strip_setup;
+
+/* Validate the ship and the grid (docs/strip_theory.md: the inputs and their defaults). */
+static int check_inputs(const fw_strip_ship *ship, const fw_strip_grid *grid, strip_setup *su, fw_error *err)
 {
-    if (!ship || !grid || !out) return fw_error_set(err, FW_EINVAL, NULL, "strip: NULL argument");
     if (!ship->hull) return fw_error_set(err, FW_EINVAL, "hull", "no hull");
     const fw_hull *h = ship->hull;
     const double T = ship->draft_m, L = fw_hull_lpp(h);
@@ -280,6 +285,70 @@ int fw_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *grid, fw_ra
     for (size_t i = 0; i < grid->n_depth; i++)
         if (!(grid->depth_m[i] > T))
             return fw_error_set(err, FW_EDOMAIN, "depth_m", "water depth %g m is at or below the draft %g m", grid->depth_m[i], T);
+    *su = (strip_setup){T, L, rho, g, kyy, kg};
+    return FW_OK;
+}
+
+/* The sectional added mass, damping, Froude-Krylov and diffraction forces of the m stations from
+ * st[i0] at encounter frequency we_solve, depth d (dry stations: zero); counts near-irregular ones. */
+static int section_coefficients(const station *st, size_t i0, size_t m, double we_solve, double d, double rho,
+                                double g, const fw_section2d_wave *wv, double *a, double *bb, fw_complex *ffk,
+                                fw_complex *fdd, size_t *nirr, fw_error *err)
+{
+    int rc;
+    for (size_t j = 0; j < m; j++) {
+        const station *sj = &st[i0 + j];
+        if (!sj->sec) {
+            a[j] = bb[j] = 0.0;
+            ffk[j].re = ffk[j].im = fdd[j].re = fdd[j].im = 0.0;
+            continue;
+        }
+        fw_section2d_hydro hy;
+        fw_error e = {0};
+        if ((rc = fw_section2d_solve(sj->sec, we_solve, d, rho, g, wv, &hy, &e))) {
+            if (e.code == FW_EDOMAIN && !strcmp(e.field, "depth_m"))
+                fw_error_set(err, rc, "depth_m", "%s", e.message);
+            else
+                fw_error_set(err, rc, "section", "station %zu (x = %.3f m), omega_e %.4g rad/s: %s", i0 + j, sj->x,
+                             we_solve, e.message);
+            return rc;
+        }
+        if (hy.flags & FW_SECTION2D_NEAR_IRREGULAR) (*nirr)++;
+        a[j] = hy.a33;
+        bb[j] = hy.b33;
+        ffk[j] = hy.f_fk;
+        fdd[j] = hy.f_d;
+    }
+    return FW_OK;
+}
+
+/* Heave and pitch at one point: STF (weight blend) blended with the quasi-static response below
+ * 2U/L (docs/strip_theory.md). */
+static int blended_transfer(const fw_strip_sections *S, const fw_strip_body *B, const fw_strip_wave *W, double blend,
+                            fw_complex *h3, fw_complex *h5, fw_error *err)
+{
+    int rc;
+    fw_complex q3, q5;
+    if (blend > 0.0 && (rc = fw_strip_assemble(S, B, W, h3, h5, NULL, err))) return rc;
+    if (blend < 1.0) {
+        if ((rc = fw_strip_quasi_static(S, B, W, &q3, &q5, err))) return rc;
+        h3->re = blend * h3->re + (1.0 - blend) * q3.re;
+        h3->im = blend * h3->im + (1.0 - blend) * q3.im;
+        h5->re = blend * h5->re + (1.0 - blend) * q5.re;
+        h5->im = blend * h5->im + (1.0 - blend) * q5.im;
+    }
+    return FW_OK;
+}
+
+int fw_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *grid, fw_rao_table **out, int *flags,
+                     fw_strip_info *info, fw_error *err)
+{
+    if (!ship || !grid || !out) return fw_error_set(err, FW_EINVAL, NULL, "strip: NULL argument");
+    strip_setup su = {0};
+    int rc;
+    if ((rc = check_inputs(ship, grid, &su, err))) return rc;
+    const fw_hull *h = ship->hull;
+    const double T = su.T, L = su.L, rho = su.rho, g = su.g, kyy = su.kyy, kg = su.kg;
 
     fw_hydrostatics hs;
     if ((rc = fw_hull_hydrostatics(h, T, rho, kg, &hs, err))) return rc;
@@ -352,40 +421,12 @@ int fw_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *grid, fw_ra
                     double we_solve = fabs(we);
                     if (blend == 0.0 || !(we_solve > 0.0)) we_solve = 0.5 * wreg; /* only f_fk is used */
                     fw_section2d_wave wv = {om, k, mu};
-                    for (size_t j = 0; j < m; j++) {
-                        const station *sj = &st[i0 + j];
-                        if (!sj->sec) {
-                            a[j] = bb[j] = 0.0;
-                            ffk[j].re = ffk[j].im = fdd[j].re = fdd[j].im = 0.0;
-                            continue;
-                        }
-                        fw_section2d_hydro hy;
-                        fw_error e = {0};
-                        if ((rc = fw_section2d_solve(sj->sec, we_solve, d, rho, g, &wv, &hy, &e))) {
-                            if (e.code == FW_EDOMAIN && !strcmp(e.field, "depth_m"))
-                                fw_error_set(err, rc, "depth_m", "%s", e.message);
-                            else
-                                fw_error_set(err, rc, "section", "station %zu (x = %.3f m), omega_e %.4g rad/s: %s", i0 + j, sj->x,
-                                             we_solve, e.message);
-                            goto done;
-                        }
-                        if (hy.flags & FW_SECTION2D_NEAR_IRREGULAR) nirr++;
-                        a[j] = hy.a33;
-                        bb[j] = hy.b33;
-                        ffk[j] = hy.f_fk;
-                        fdd[j] = hy.f_d;
-                    }
+                    if ((rc = section_coefficients(st, i0, m, we_solve, d, rho, g, &wv, a, bb, ffk, fdd, &nirr, err)))
+                        goto done;
                     fw_strip_wave W = {om, k, mu, U, we};
                     size_t idx = fw_rao_table_index(t, id, is, ih, iw);
-                    fw_complex h3 = {0.0, 0.0}, h5 = {0.0, 0.0}, q3, q5;
-                    if (blend > 0.0 && (rc = fw_strip_assemble(&S, &B, &W, &h3, &h5, NULL, err))) goto done;
-                    if (blend < 1.0) {
-                        if ((rc = fw_strip_quasi_static(&S, &B, &W, &q3, &q5, err))) goto done;
-                        h3.re = blend * h3.re + (1.0 - blend) * q3.re;
-                        h3.im = blend * h3.im + (1.0 - blend) * q3.im;
-                        h5.re = blend * h5.re + (1.0 - blend) * q5.re;
-                        h5.im = blend * h5.im + (1.0 - blend) * q5.im;
-                    }
+                    fw_complex h3 = {0.0, 0.0}, h5 = {0.0, 0.0};
+                    if ((rc = blended_transfer(&S, &B, &W, blend, &h3, &h5, err))) goto done;
                     t->heave[idx] = h3;
                     t->pitch[idx] = h5;
                     if (flags) flags[idx] = reg ? FW_STRIP_REGULARISED : 0;
