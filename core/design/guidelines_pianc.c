@@ -22,6 +22,107 @@ static const char *speed_class(const gl_ctx *x, double v, int *rc)
     return "slow";
 }
 
+/* Table A.3 (2): the class of the cross wind (mild, moderate, severe), by Beaufort number when given,
+ * else in knots; *field is the case field it came from. */
+static int wind_class(const gl_ctx *x, const char **cls, const char **field)
+{
+    const fw_gl_case *c = x->c;
+    double lim1, lim2, lim3;
+    int rc;
+    if (c->env.cross_wind_beaufort >= 0) {
+        *field = "environment.cross_wind_beaufort";
+        if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_mild_max_beaufort", &lim1))) return rc;
+        if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_moderate_max_beaufort", &lim2))) return rc;
+        if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_severe_max_beaufort", &lim3))) return rc;
+        double b = c->env.cross_wind_beaufort;
+        if (b <= lim1) *cls = "mild";
+        else if (b <= lim2) *cls = "moderate";
+        else if (b <= lim3) *cls = "severe";
+        else
+            return fw_error_set(x->err, FW_EDOMAIN, *field,
+                                "Beaufort %d is beyond Table A.3 (2) (severe wind ends at Beaufort %g)",
+                                c->env.cross_wind_beaufort, lim3);
+    } else {
+        *field = "environment.cross_wind_kn";
+        if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_mild_max_kn", &lim1))) return rc;
+        if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_moderate_max_kn", &lim2))) return rc;
+        if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_severe_max_kn", &lim3))) return rc;
+        double w = c->env.cross_wind_kn;
+        if (w <= lim1) *cls = "mild";
+        else if (w <= lim2) *cls = "moderate";
+        else if (w <= lim3) *cls = "severe";
+        else
+            return fw_error_set(x->err, FW_EDOMAIN, *field,
+                                "%g kn is beyond Table A.3 (2) (severe wind ends at %g kn)", w, lim3);
+    }
+    return FW_OK;
+}
+
+/* Table A.3 (3): the class of the cross current (negligible, low, moderate, strong). */
+static int cross_current_class(const gl_ctx *x, const char *field, const char **cls)
+{
+    double lim1, lim2, lim3, lim4;
+    int rc;
+    if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_negligible_below_kn", &lim1))) return rc;
+    if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_low_max_kn", &lim2))) return rc;
+    if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_moderate_max_kn", &lim3))) return rc;
+    if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_strong_max_kn", &lim4))) return rc;
+    double u = x->c->env.cross_current_kn;
+    if (u < lim1) *cls = "negligible";
+    else if (u <= lim2) *cls = "low";
+    else if (u <= lim3) *cls = "moderate";
+    else if (u <= lim4) *cls = "strong";
+    else
+        return fw_error_set(x->err, FW_EDOMAIN, field, "%g kn is beyond Table A.3 (3) (strong current ends at %g kn)",
+                            u, lim4);
+    return FW_OK;
+}
+
+/* Table A.2: the bank clearance, red and green sides, one item. */
+static int bank_clearance(const gl_ctx *x, const char *sp, const char *col)
+{
+    const fw_gl_case *c = x->c;
+    const double B = c->ship.beam_m;
+    char rowname[64], full[FW_GL_TEXT_MAX];
+    double vr, vg;
+    char tr[FW_GL_TEXT_MAX], tg[FW_GL_TEXT_MAX];
+    int rc;
+    gl_sfmt(rowname, sizeof rowname, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_red), sp);
+    if ((rc = gl_need(x, "pianc1997.bank_clearance", rowname, col, "ship.speed_kn", &vr, tr, sizeof tr))) return rc;
+    gl_sfmt(rowname, sizeof rowname, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_green), sp);
+    if ((rc = gl_need(x, "pianc1997.bank_clearance", rowname, col, "ship.speed_kn", &vg, tg, sizeof tg))) return rc;
+    if (c->channel.bank_red == c->channel.bank_green) {
+        gl_sfmt(full, sizeof full, "2 x %s", tr);
+    } else {
+        char rn[64], gn[64];
+        gl_sfmt(rn, sizeof rn, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_red), sp);
+        gl_sfmt(gn, sizeof gn, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_green), sp);
+        gl_sfmt(full, sizeof full, "Table A.2: red side %s (%.2g B), green side %s (%.2g B), %s channel",
+                gl_row_label("pianc1997.bank_clearance", rn), vr, gl_row_label("pianc1997.bank_clearance", gn), vg, col);
+    }
+    gl_add_item(x->r, "bank_clearance", "bank clearance (both sides)", (vr + vg) * B, (vr + vg) * B, (vr + vg) * B,
+                full);
+    return FW_OK;
+}
+
+/* Two-way channels: the passing distance (by speed) and the encounter traffic density, two items. */
+static int passing(const gl_ctx *x, const char *sp, const char *col)
+{
+    const fw_gl_case *c = x->c;
+    const double B = c->ship.beam_m;
+    char rowname[64], text[FW_GL_TEXT_MAX];
+    double v;
+    int rc;
+    gl_sfmt(rowname, sizeof rowname, "speed.%s", sp);
+    if ((rc = gl_need(x, "pianc1997.passing", rowname, col, "ship.speed_kn", &v, text, sizeof text))) return rc;
+    gl_add_item(x->r, "passing_distance", "passing distance", v * B, v * B, v * B, text);
+    gl_sfmt(rowname, sizeof rowname, "traffic.%s", fw_gl_class_name(FW_GL_KIND_TRAFFIC, c->channel.traffic));
+    if ((rc = gl_need(x, "pianc1997.passing", rowname, col, "channel.traffic", &v, text, sizeof text))) return rc;
+    gl_add_item(x->r, "traffic_density", "encounter traffic density", v * B, v * B, v * B, text);
+    return FW_OK;
+}
+
+/* Eq. 2.1: the width as the sum of Tables A.1-A.3 (and A.2, the passing terms for two lanes). */
 int gl_pianc_width(const gl_ctx *x)
 {
     const fw_gl_case *c = x->c;
@@ -30,7 +131,7 @@ int gl_pianc_width(const gl_ctx *x)
     const char *col = c->channel.type == FW_GL_OUTER ? "outer" : "inner";
     const double k = c->channel.lanes == 2 ? 2.0 : 1.0; /* Eq. 2.1 doubled for two lanes (PIANC 1997) */
     char rowname[64], text[FW_GL_TEXT_MAX], full[FW_GL_TEXT_MAX];
-    double v, lim1, lim2, lim3, lim4;
+    double v, lim1, lim2;
     int rc = 0;
 
     const char *sp = speed_class(x, c->ship.speed_kn, &rc);
@@ -41,10 +142,10 @@ int gl_pianc_width(const gl_ctx *x)
 
 #define ITEM(KEY, NAME, TABLE, ROW, FIELD)                                                                           \
     do {                                                                                                             \
-        if ((rc = gl_need(x, TABLE, ROW, col, FIELD, &v, text, sizeof text))) return rc;                                \
-        if (k == 2.0) gl_sfmt(full, sizeof full, "2 x %s", text);                                                   \
-        else gl_sfmt(full, sizeof full, "%s", text);                                                                \
-        gl_add_item(r, KEY, NAME, k * v * B, k * v * B, k * v * B, full);                                               \
+        if ((rc = gl_need(x, TABLE, ROW, col, FIELD, &v, text, sizeof text))) return rc;                             \
+        if (k == 2.0) gl_sfmt(full, sizeof full, "2 x %s", text);                                                    \
+        else gl_sfmt(full, sizeof full, "%s", text);                                                                 \
+        gl_add_item(r, KEY, NAME, k * v * B, k * v * B, k * v * B, full);                                            \
     } while (0)
 
     /* Table A.1 */
@@ -62,52 +163,16 @@ int gl_pianc_width(const gl_ctx *x)
     ITEM("speed", "vessel speed", "pianc1997.speed", sp, "ship.speed_kn");
     /* (2) cross wind */
     {
-        const char *cls;
-        const char *field;
-        if (c->env.cross_wind_beaufort >= 0) {
-            field = "environment.cross_wind_beaufort";
-            if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_mild_max_beaufort", &lim1))) return rc;
-            if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_moderate_max_beaufort", &lim2))) return rc;
-            if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_severe_max_beaufort", &lim3))) return rc;
-            double b = c->env.cross_wind_beaufort;
-            if (b <= lim1) cls = "mild";
-            else if (b <= lim2) cls = "moderate";
-            else if (b <= lim3) cls = "severe";
-            else
-                return fw_error_set(x->err, FW_EDOMAIN, field,
-                                    "Beaufort %d is beyond Table A.3 (2) (severe wind ends at Beaufort %g)",
-                                    c->env.cross_wind_beaufort, lim3);
-        } else {
-            field = "environment.cross_wind_kn";
-            if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_mild_max_kn", &lim1))) return rc;
-            if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_moderate_max_kn", &lim2))) return rc;
-            if ((rc = gl_limit(x, "pianc1997.class_limits", "wind_severe_max_kn", &lim3))) return rc;
-            double w = c->env.cross_wind_kn;
-            if (w <= lim1) cls = "mild";
-            else if (w <= lim2) cls = "moderate";
-            else if (w <= lim3) cls = "severe";
-            else
-                return fw_error_set(x->err, FW_EDOMAIN, field,
-                                    "%g kn is beyond Table A.3 (2) (severe wind ends at %g kn)", w, lim3);
-        }
+        const char *cls = "";
+        const char *field = "";
+        if ((rc = wind_class(x, &cls, &field))) return rc;
         gl_sfmt(rowname, sizeof rowname, "%s.%s", cls, sp);
         ITEM("cross_wind", "cross wind", "pianc1997.cross_wind", rowname, strcmp(sp, "fast") == 0 ? "ship.speed_kn" : field);
     }
     /* (3) cross current */
     {
-        const char *field = "environment.cross_current_kn", *cls;
-        if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_negligible_below_kn", &lim1))) return rc;
-        if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_low_max_kn", &lim2))) return rc;
-        if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_moderate_max_kn", &lim3))) return rc;
-        if ((rc = gl_limit(x, "pianc1997.class_limits", "cross_current_strong_max_kn", &lim4))) return rc;
-        double u = c->env.cross_current_kn;
-        if (u < lim1) cls = "negligible";
-        else if (u <= lim2) cls = "low";
-        else if (u <= lim3) cls = "moderate";
-        else if (u <= lim4) cls = "strong";
-        else
-            return fw_error_set(x->err, FW_EDOMAIN, field, "%g kn is beyond Table A.3 (3) (strong current ends at %g kn)",
-                                u, lim4);
+        const char *field = "environment.cross_current_kn", *cls = "";
+        if ((rc = cross_current_class(x, field, &cls))) return rc;
         gl_sfmt(rowname, sizeof rowname, "%s.%s", cls, sp);
         ITEM("cross_current", "cross current", "pianc1997.cross_current", rowname,
              strcmp(cls, "strong") == 0 ? field : (strcmp(sp, "fast") == 0 ? "ship.speed_kn" : field));
@@ -162,35 +227,8 @@ int gl_pianc_width(const gl_ctx *x)
     ITEM("cargo_hazard", "cargo hazard", "pianc1997.cargo_hazard",
          fw_gl_class_name(FW_GL_KIND_CARGO_HAZARD, c->channel.cargo_hazard), "channel.cargo_hazard");
 #undef ITEM
-    /* Table A.2: bank clearance, red and green sides */
-    {
-        double vr, vg;
-        char tr[FW_GL_TEXT_MAX], tg[FW_GL_TEXT_MAX];
-        gl_sfmt(rowname, sizeof rowname, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_red), sp);
-        if ((rc = gl_need(x, "pianc1997.bank_clearance", rowname, col, "ship.speed_kn", &vr, tr, sizeof tr))) return rc;
-        gl_sfmt(rowname, sizeof rowname, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_green), sp);
-        if ((rc = gl_need(x, "pianc1997.bank_clearance", rowname, col, "ship.speed_kn", &vg, tg, sizeof tg))) return rc;
-        if (c->channel.bank_red == c->channel.bank_green) {
-            gl_sfmt(full, sizeof full, "2 x %s", tr);
-        } else {
-            char rn[64], gn[64];
-            gl_sfmt(rn, sizeof rn, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_red), sp);
-            gl_sfmt(gn, sizeof gn, "%s.%s", fw_gl_class_name(FW_GL_KIND_BANK, c->channel.bank_green), sp);
-            gl_sfmt(full, sizeof full, "Table A.2: red side %s (%.2g B), green side %s (%.2g B), %s channel",
-                 gl_row_label("pianc1997.bank_clearance", rn), vr, gl_row_label("pianc1997.bank_clearance", gn), vg, col);
-        }
-        gl_add_item(r, "bank_clearance", "bank clearance (both sides)", (vr + vg) * B, (vr + vg) * B, (vr + vg) * B,
-                 full);
-    }
-    /* Two-way: passing distance (speed) and encounter traffic density */
-    if (c->channel.lanes == 2) {
-        gl_sfmt(rowname, sizeof rowname, "speed.%s", sp);
-        if ((rc = gl_need(x, "pianc1997.passing", rowname, col, "ship.speed_kn", &v, text, sizeof text))) return rc;
-        gl_add_item(r, "passing_distance", "passing distance", v * B, v * B, v * B, text);
-        gl_sfmt(rowname, sizeof rowname, "traffic.%s", fw_gl_class_name(FW_GL_KIND_TRAFFIC, c->channel.traffic));
-        if ((rc = gl_need(x, "pianc1997.passing", rowname, col, "channel.traffic", &v, text, sizeof text))) return rc;
-        gl_add_item(r, "traffic_density", "encounter traffic density", v * B, v * B, v * B, text);
-    }
+    if ((rc = bank_clearance(x, sp, col))) return rc;
+    if (c->channel.lanes == 2 && (rc = passing(x, sp, col))) return rc;
     gl_finish(r);
     return FW_OK;
 }

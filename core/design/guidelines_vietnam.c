@@ -77,16 +77,127 @@ int gl_vietnam_width(const gl_ctx *x)
 }
 
 
+/* Z2, Table A.5 (by overall length and H_3%, the longest row for a longer ship, linear to 0 below
+ * the smallest height) divided by K2 of the wave direction. */
+static int waves_z2(const gl_ctx *x)
+{
+    const fw_gl_case *c = x->c;
+    const fw_gl_depth_opts *d = &c->depth;
+    fw_gl_result *r = x->r;
+    const double L = c->ship.length_m;
+    char full[FW_GL_TEXT_MAX];
+    int rc;
+    size_t ti = 0;
+    double h3 = isnan(d->vn_h3_m) ? fw_gl_rayleigh_ratio(0.03) * c->env.hs_m : d->vn_h3_m;
+    const char *fh = isnan(d->vn_h3_m) ? "environment.hs_m" : "depth.vietnam.h3_m";
+    if ((rc = fw_gl_table_find("vietnam.waves", NULL, NULL, &ti, NULL, NULL, NULL)))
+        return fw_error_set(x->err, FW_ERANGE, NULL, "internal: no table vietnam.waves");
+    const fw_gl_table_info *info = &fw_gl_default_tables[ti];
+    double lmin = gl_axis_min(info->row_axis, info->nrows), lmax = gl_axis_max(info->row_axis, info->nrows);
+    double hmin = gl_axis_min(info->col_axis, info->ncols), hmax = gl_axis_max(info->col_axis, info->ncols);
+    if (L < lmin)
+        return fw_error_set(x->err, FW_EDOMAIN, "ship.length_m", "%g m is shorter than Table A.5's shortest ship (%g m)",
+                            L, lmin);
+    if (h3 > hmax)
+        return fw_error_set(x->err, FW_EDOMAIN, fh, "H_3%% = %.3g m is beyond Table A.5 (largest %g m)", h3, hmax);
+    double Lc = L;
+    if (L > lmax) {
+        Lc = lmax;
+        gl_add_note(r, "ship length %g m beyond Table A.5: the %g m row is used (conservative)", L, lmax);
+    }
+    double z2t = h3 < hmin ? gl_bilinear(x, ti, Lc, hmin) * (h3 / hmin) : gl_bilinear(x, ti, Lc, h3);
+    if (isnan(z2t))
+        return fw_error_set(x->err, FW_EDOMAIN, fh, "Table A.5 has a not-applicable cell at L = %g m, H = %g m", Lc, h3);
+    double ang = isnan(d->vn_wave_angle_deg) ? 180.0 : d->vn_wave_angle_deg;
+    double phi = ang <= 90.0 ? ang : 180.0 - ang;
+    size_t tk = 0;
+    if ((rc = fw_gl_table_find("vietnam.wave_direction", NULL, NULL, &tk, NULL, NULL, NULL)))
+        return fw_error_set(x->err, FW_ERANGE, NULL, "internal: no table vietnam.wave_direction");
+    const fw_gl_table_info *ik = &fw_gl_default_tables[tk];
+    size_t rk = 0;
+    for (size_t i = 0; i < ik->nrows; i++)
+        if (phi >= ik->row_axis[i]) rk = i;
+    double k2 = fw_gl_tables_get(x->t, tk, rk, 0);
+    if (!(k2 > 0.0))
+        return fw_error_set(x->err, FW_EDOMAIN, "depth.vietnam.wave_angle_deg",
+                            "the K2 factor for %g deg is not applicable or not positive", phi);
+    double z2 = z2t / k2;
+    gl_sfmt(full, sizeof full, "Table A.5 at L = %.0f m, H_3%% = %.3g m%s: %.3g m / K2 %.2g (%s)", Lc, h3,
+             isnan(d->vn_h3_m) ? " (1.324 Hs)" : "", z2t, k2, ik->row_labels[rk]);
+    gl_add_item(r, "waves", "waves Z2", z2, z2, z2, full);
+    return FW_OK;
+}
+
+/* Z3, Table A.6 (by speed; dredged-type range or canal-type value, the end of a range as picked),
+ * with the note of the table's least water depth. */
+static int squat_z3(const gl_ctx *x)
+{
+    const fw_gl_case *c = x->c;
+    const fw_gl_depth_opts *d = &c->depth;
+    fw_gl_result *r = x->r;
+    const double T = c->ship.draft_m, V = c->ship.speed_kn;
+    char full[FW_GL_TEXT_MAX];
+    int rc;
+    size_t ti = 0;
+    if ((rc = fw_gl_table_find("vietnam.squat", NULL, NULL, &ti, NULL, NULL, NULL)))
+        return fw_error_set(x->err, FW_ERANGE, NULL, "internal: no table vietnam.squat");
+    const fw_gl_table_info *info = &fw_gl_default_tables[ti];
+    const size_t n = info->nrows;
+    double vmin = info->row_axis[0], vmax = info->row_axis[n - 1] + 1.0; /* last row spans 11-12 kn */
+    if (V > vmax)
+        return fw_error_set(x->err, FW_EDOMAIN, "ship.speed_kn", "%g kn is beyond Table A.6 (up to %g kn)", V, vmax);
+    double Vc = V;
+    if (V < vmin) {
+        Vc = vmin;
+        gl_add_note(r, "speed %g kn below Table A.6: the %g kn row is used (conservative)", V, vmin);
+    }
+    if (Vc > info->row_axis[n - 1]) Vc = info->row_axis[n - 1]; /* inside the 11-12 kn row */
+    size_t r0, r1;
+    double wr;
+    gl_axis_pos(info->row_axis, n, Vc, &r0, &r1, &wr);
+    double lo, hi;
+    const char *what;
+    int canal = d->vn_channel == FW_GL_VN_CANAL;
+    if (canal) {
+        double a = fw_gl_tables_get(x->t, ti, r0, 2), b = fw_gl_tables_get(x->t, ti, r1, 2);
+        lo = hi = wr == 0.0 ? a : (wr == 1.0 ? b : (1.0 - wr) * a + wr * b);
+        what = "canal-type channel";
+    } else {
+        double a0 = fw_gl_tables_get(x->t, ti, r0, 0), b0 = fw_gl_tables_get(x->t, ti, r1, 0);
+        double a1 = fw_gl_tables_get(x->t, ti, r0, 1), b1 = fw_gl_tables_get(x->t, ti, r1, 1);
+        lo = wr == 0.0 ? a0 : (wr == 1.0 ? b0 : (1.0 - wr) * a0 + wr * b0);
+        hi = wr == 0.0 ? a1 : (wr == 1.0 ? b1 : (1.0 - wr) * a1 + wr * b1);
+        what = "dredged-type channel";
+    }
+    if (isnan(lo) || isnan(hi))
+        return fw_error_set(x->err, FW_EDOMAIN, canal ? "depth.vietnam.channel" : "ship.speed_kn",
+                            "Table A.6 gives no %s squat at %g kn ('-')", what, V);
+    if (lo > hi) { double s = lo; lo = hi; hi = s; }
+    double z3 = d->vn_squat_pick == FW_GL_PICK_MAX ? hi : (d->vn_squat_pick == FW_GL_PICK_MIN ? lo : 0.5 * (lo + hi));
+    if (wr == 0.0 || wr == 1.0)
+        gl_sfmt(full, sizeof full, "Table A.6: %s, %s, %s", info->row_labels[wr == 0.0 ? r0 : r1], what,
+                 lo == hi ? "single value" : fw_gl_class_name(FW_GL_KIND_PICK, d->vn_squat_pick));
+    else
+        gl_sfmt(full, sizeof full, "Table A.6: %g kn between %s and %s, %s, %s", V, info->row_labels[r0],
+                 info->row_labels[r1], what, lo == hi ? "single value" : fw_gl_class_name(FW_GL_KIND_PICK, d->vn_squat_pick));
+    gl_add_item(r, "squat", "squat Z3", lo, z3, hi, full);
+    double dmin;
+    if ((rc = gl_limit(x, "vietnam.constants", "squat_min_depth_m", &dmin))) return rc;
+    double depth = isnan(c->channel.depth_m) ? T : c->channel.depth_m;
+    if (depth < dmin) gl_add_note(r, "Table A.6 applies to water depths of at least %g m", dmin);
+    return FW_OK;
+}
+
+/* Eq. 2.5: the depth T + Z0 + Z1 + Z2 + Z3 + Z4 (Tables A.4-A.6, Eq. A.1), and the lumped ratio. */
 int gl_vietnam_depth(const gl_ctx *x)
 {
     const fw_gl_case *c = x->c;
     const fw_gl_depth_opts *d = &c->depth;
     fw_gl_result *r = x->r;
-    const double T = c->ship.draft_m, B = c->ship.beam_m, L = c->ship.length_m, V = c->ship.speed_kn;
+    const double T = c->ship.draft_m, B = c->ship.beam_m, L = c->ship.length_m;
     char text[FW_GL_TEXT_MAX], full[FW_GL_TEXT_MAX];
     double v;
     int rc;
-    size_t ti = 0;
 
     if (isnan(L)) return fw_error_set(x->err, FW_EINVAL, "ship.length_m", "missing (Table A.5 needs the overall length)");
     /* Z1, Table A.4 */
@@ -123,94 +234,9 @@ int gl_vietnam_depth(const gl_ctx *x)
     gl_add_item(r, "unbalanced_loading", "unbalanced loading Z0", z0, z0, z0, full);
     gl_add_item(r, "sailing", "sailing and steering Z1", z1, z1, z1, text);
     /* Z2, Table A.5 with K2 */
-    {
-        double h3 = isnan(d->vn_h3_m) ? fw_gl_rayleigh_ratio(0.03) * c->env.hs_m : d->vn_h3_m;
-        const char *fh = isnan(d->vn_h3_m) ? "environment.hs_m" : "depth.vietnam.h3_m";
-        if ((rc = fw_gl_table_find("vietnam.waves", NULL, NULL, &ti, NULL, NULL, NULL)))
-            return fw_error_set(x->err, FW_ERANGE, NULL, "internal: no table vietnam.waves");
-        const fw_gl_table_info *info = &fw_gl_default_tables[ti];
-        double lmin = gl_axis_min(info->row_axis, info->nrows), lmax = gl_axis_max(info->row_axis, info->nrows);
-        double hmin = gl_axis_min(info->col_axis, info->ncols), hmax = gl_axis_max(info->col_axis, info->ncols);
-        if (L < lmin)
-            return fw_error_set(x->err, FW_EDOMAIN, "ship.length_m", "%g m is shorter than Table A.5's shortest ship (%g m)",
-                                L, lmin);
-        if (h3 > hmax)
-            return fw_error_set(x->err, FW_EDOMAIN, fh, "H_3%% = %.3g m is beyond Table A.5 (largest %g m)", h3, hmax);
-        double Lc = L;
-        if (L > lmax) {
-            Lc = lmax;
-            gl_add_note(r, "ship length %g m beyond Table A.5: the %g m row is used (conservative)", L, lmax);
-        }
-        double z2t = h3 < hmin ? gl_bilinear(x, ti, Lc, hmin) * (h3 / hmin) : gl_bilinear(x, ti, Lc, h3);
-        if (isnan(z2t))
-            return fw_error_set(x->err, FW_EDOMAIN, fh, "Table A.5 has a not-applicable cell at L = %g m, H = %g m", Lc, h3);
-        double ang = isnan(d->vn_wave_angle_deg) ? 180.0 : d->vn_wave_angle_deg;
-        double phi = ang <= 90.0 ? ang : 180.0 - ang;
-        size_t tk = 0;
-        if ((rc = fw_gl_table_find("vietnam.wave_direction", NULL, NULL, &tk, NULL, NULL, NULL)))
-            return fw_error_set(x->err, FW_ERANGE, NULL, "internal: no table vietnam.wave_direction");
-        const fw_gl_table_info *ik = &fw_gl_default_tables[tk];
-        size_t rk = 0;
-        for (size_t i = 0; i < ik->nrows; i++)
-            if (phi >= ik->row_axis[i]) rk = i;
-        double k2 = fw_gl_tables_get(x->t, tk, rk, 0);
-        if (!(k2 > 0.0))
-            return fw_error_set(x->err, FW_EDOMAIN, "depth.vietnam.wave_angle_deg",
-                                "the K2 factor for %g deg is not applicable or not positive", phi);
-        double z2 = z2t / k2;
-        gl_sfmt(full, sizeof full, "Table A.5 at L = %.0f m, H_3%% = %.3g m%s: %.3g m / K2 %.2g (%s)", Lc, h3,
-                 isnan(d->vn_h3_m) ? " (1.324 Hs)" : "", z2t, k2, ik->row_labels[rk]);
-        gl_add_item(r, "waves", "waves Z2", z2, z2, z2, full);
-    }
+    if ((rc = waves_z2(x))) return rc;
     /* Z3, Table A.6 */
-    {
-        if ((rc = fw_gl_table_find("vietnam.squat", NULL, NULL, &ti, NULL, NULL, NULL)))
-            return fw_error_set(x->err, FW_ERANGE, NULL, "internal: no table vietnam.squat");
-        const fw_gl_table_info *info = &fw_gl_default_tables[ti];
-        const size_t n = info->nrows;
-        double vmin = info->row_axis[0], vmax = info->row_axis[n - 1] + 1.0; /* last row spans 11-12 kn */
-        if (V > vmax)
-            return fw_error_set(x->err, FW_EDOMAIN, "ship.speed_kn", "%g kn is beyond Table A.6 (up to %g kn)", V, vmax);
-        double Vc = V;
-        if (V < vmin) {
-            Vc = vmin;
-            gl_add_note(r, "speed %g kn below Table A.6: the %g kn row is used (conservative)", V, vmin);
-        }
-        if (Vc > info->row_axis[n - 1]) Vc = info->row_axis[n - 1]; /* inside the 11-12 kn row */
-        size_t r0, r1;
-        double wr;
-        gl_axis_pos(info->row_axis, n, Vc, &r0, &r1, &wr);
-        double lo, hi;
-        const char *what;
-        int canal = d->vn_channel == FW_GL_VN_CANAL;
-        if (canal) {
-            double a = fw_gl_tables_get(x->t, ti, r0, 2), b = fw_gl_tables_get(x->t, ti, r1, 2);
-            lo = hi = wr == 0.0 ? a : (wr == 1.0 ? b : (1.0 - wr) * a + wr * b);
-            what = "canal-type channel";
-        } else {
-            double a0 = fw_gl_tables_get(x->t, ti, r0, 0), b0 = fw_gl_tables_get(x->t, ti, r1, 0);
-            double a1 = fw_gl_tables_get(x->t, ti, r0, 1), b1 = fw_gl_tables_get(x->t, ti, r1, 1);
-            lo = wr == 0.0 ? a0 : (wr == 1.0 ? b0 : (1.0 - wr) * a0 + wr * b0);
-            hi = wr == 0.0 ? a1 : (wr == 1.0 ? b1 : (1.0 - wr) * a1 + wr * b1);
-            what = "dredged-type channel";
-        }
-        if (isnan(lo) || isnan(hi))
-            return fw_error_set(x->err, FW_EDOMAIN, canal ? "depth.vietnam.channel" : "ship.speed_kn",
-                                "Table A.6 gives no %s squat at %g kn ('-')", what, V);
-        if (lo > hi) { double s = lo; lo = hi; hi = s; }
-        double z3 = d->vn_squat_pick == FW_GL_PICK_MAX ? hi : (d->vn_squat_pick == FW_GL_PICK_MIN ? lo : 0.5 * (lo + hi));
-        if (wr == 0.0 || wr == 1.0)
-            gl_sfmt(full, sizeof full, "Table A.6: %s, %s, %s", info->row_labels[wr == 0.0 ? r0 : r1], what,
-                     lo == hi ? "single value" : fw_gl_class_name(FW_GL_KIND_PICK, d->vn_squat_pick));
-        else
-            gl_sfmt(full, sizeof full, "Table A.6: %g kn between %s and %s, %s, %s", V, info->row_labels[r0],
-                     info->row_labels[r1], what, lo == hi ? "single value" : fw_gl_class_name(FW_GL_KIND_PICK, d->vn_squat_pick));
-        gl_add_item(r, "squat", "squat Z3", lo, z3, hi, full);
-        double dmin;
-        if ((rc = gl_limit(x, "vietnam.constants", "squat_min_depth_m", &dmin))) return rc;
-        double depth = isnan(c->channel.depth_m) ? T : c->channel.depth_m;
-        if (depth < dmin) gl_add_note(r, "Table A.6 applies to water depths of at least %g m", dmin);
-    }
+    if ((rc = squat_z3(x))) return rc;
     /* Z4 */
     {
         double z4, zmax;
