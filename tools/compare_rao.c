@@ -23,7 +23,6 @@
 #include "fairway/spectrum.h"
 #include "fairway/waves.h"
 
-#define PI 3.14159265358979323846
 
 /* S175 */
 #define LPP 175.0
@@ -84,11 +83,11 @@ static void eval_tf(const fw_rao_source *src, const fw_rao_query *q, tf_row *out
     }
 }
 
-static double lambda_l(double omega, double depth) { return 2.0 * PI / wave_number(omega, depth) / LPP; }
+static double lambda_l(double omega, double depth) { return 2.0 * FW_PI / wave_number(omega, depth) / LPP; }
 
 static fw_rao_query head(double kn, double depth)
 {
-    fw_rao_query q = {kn * FW_KNOT_M_S, PI, depth};
+    fw_rao_query q = {kn * FW_KNOT_M_S, FW_PI, depth};
     return q;
 }
 
@@ -238,8 +237,8 @@ static void truncation_note(const fw_rao_source *cf, const fw_rao_source *ve, do
     fw_transit_tf_free(vw);
 }
 
-/* Issue-7 check: CF/PDStrip stern m0 at 10 kn, Tz = 6, 7, 8 s, at several depths. */
-static void issue7_check(const fw_rao_source *cf, const fw_rao_source *pd, const grid *g)
+/* Stern m0 check (docs/motion_validation.md): CF/PDStrip stern m0 at 10 kn, Tz = 6, 7, 8 s, at several depths. */
+static void stern_m0_check(const fw_rao_source *cf, const fw_rao_source *pd, const grid *g)
 {
     const double ht[] = {2.0, 1.5, 1.3};
     printf("\n**Stern m0 ratio closed form / PDStrip, 10 kn, head seas, Tz = 6–8 s** (grid as above; "
@@ -325,8 +324,8 @@ int main(int argc, char **argv)
     m0_table("h = 19.00 m (h/T = 2.0), 10 kn", cf, pd, "P", NULL, NULL, 10.0, DEPTH_HT20, &common);
     m0_table("h = 12.35 m (h/T = 1.3), 10 kn", cf, pd, "P", NULL, NULL, 10.0, DEPTH_HT13, &common);
 
-    printf("\n### 4. Issue 7's figure\n");
-    issue7_check(cf, pd, &common);
+    printf("\n### 4. Stern m0, closed form / PDStrip\n");
+    stern_m0_check(cf, pd, &common);
 
     free(common.w);
     free(vwide.w);

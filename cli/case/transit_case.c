@@ -132,14 +132,6 @@ static int parse_channel(const char *file, const cJSON *root, transit_case *c)
     return 0;
 }
 
-static double wrap_heading(double deg)
-{
-    double h = fmod(deg, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h > 180.0) h = 360.0 - h; /* port/starboard symmetry */
-    return h;
-}
-
 
 static int load_table(const char *file, const char *where, const char *path, const char *kind, fw_rao_table **out)
 {
@@ -442,8 +434,8 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
             rc = EXIT_USAGE;
         }
         if (!rc) {
-            if (have_rel) c->heading_deg = wrap_heading(rel);
-            else if (have_from) c->heading_deg = wrap_heading(from + 180.0 - course);
+            if (have_rel) c->heading_deg = fw_heading_fold_deg(rel);
+            else if (have_from) c->heading_deg = fw_heading_fold_deg(from + 180.0 - course);
             else {
                 c->heading_deg = 180.0;
                 transit_case_warn(c, "no wave heading given (sea.heading_deg or sea.direction_deg): head seas assumed");
@@ -642,7 +634,7 @@ int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g
         t->lpp_m = q0->lpp_m;
         t->beam_m = q0->beam_m;
         t->draft_m = q0->draft_m;
-        t->gravity_m_s2 = q0->gravity_m_s2;
+        t->g = q0->g;
         if (info) *info = jobs[0].info;
         for (size_t id = 0; id < nd; id++)
             for (size_t is = 0; is < ns; is++) {

@@ -12,7 +12,6 @@
 #include "risk/transit_k.h"
 #include "ship/motion_k.h"
 
-#define SIM_PI 3.14159265358979323846
 
 /* The result of one sub-passage at one level. */
 typedef struct sim_eval_seg {
@@ -94,7 +93,7 @@ int fw_sim_dredged_volume(const fw_channel *existing, const fw_channel *option, 
 double fw_sim_student_t(double p, double nu)
 {
     if (!(p > 0.5 && p < 1.0) || !(nu >= 1.0)) return NAN;
-    if (nu == 1.0) return tan(SIM_PI * (p - 0.5));
+    if (nu == 1.0) return tan(FW_PI * (p - 0.5));
     if (nu == 2.0) return (2.0 * p - 1.0) / sqrt(2.0 * p * (1.0 - p));
     double z = fw_norm_ppf(p), z2 = z * z;
     double g1 = (z2 + 1.0) * z / 4.0;
@@ -117,14 +116,6 @@ void fw_sim_stat_compute(const double *x, size_t n, fw_sim_stat *out)
     for (size_t i = 0; i < n; i++) ss += (x[i] - m) * (x[i] - m);
     out->sd = sqrt(ss / (double)(n - 1));
     out->ci95 = fw_sim_student_t(0.975, (double)(n - 1)) * out->sd / sqrt((double)n);
-}
-
-static double fold_heading_deg(double deg)
-{
-    double h = fmod(deg, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h > 180.0) h = 360.0 - h; /* port/starboard symmetry */
-    return h;
 }
 
 void fw_sim_cache_free(fw_sim_cache *c)
@@ -151,7 +142,8 @@ void fw_sim_cache_free(fw_sim_cache *c)
 
 size_t fw_sim_cache_prepared(const fw_sim_cache *c) { return c ? c->prepared : 0; }
 
-int fw_sim_cache_new(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err)
+/* fw_sim_cache_new with a status: *out is the cache, NULL on failure. */
+static int sim_cache_make(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err)
 {
     if (!s || !out) return fw_error_set(err, FW_EINVAL, "scenario", "NULL argument");
     *out = NULL;
@@ -290,6 +282,17 @@ int fw_sim_cache_new(const fw_sim_scenario *s, fw_sim_cache **out, fw_error *err
     }
     *out = c;
     return FW_OK;
+}
+
+fw_sim_cache *fw_sim_cache_new(const fw_sim_scenario *s, fw_error *err)
+{
+    fw_sim_cache *c = NULL;
+    int rc = sim_cache_make(s, &c, err);
+    if (rc != FW_OK) {
+        if (err) err->code = rc;
+        return NULL;
+    }
+    return c;
 }
 
 /* Evaluation of one candidate (levels, heading class, sea, draft). */
@@ -467,7 +470,7 @@ static size_t heading_class(fw_sim_cache *c, const fw_seastate *sea)
     if (isnan(c->head_rad[k])) {
         double deg = isnan(sea->angle_deg) ? (isnan(c->s->others_heading_deg) ? 180.0 : c->s->others_heading_deg)
                                            : sea->angle_deg;
-        c->head_rad[k] = fold_heading_deg(deg) * SIM_PI / 180.0;
+        c->head_rad[k] = fw_heading_fold_deg(deg) * FW_PI / 180.0;
     }
     return k;
 }
@@ -514,12 +517,14 @@ void fw_sim_draw_free(fw_sim_draw *d)
     free(d);
 }
 
-int fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_sim_draw **out, fw_error *err)
+/* fw_sim_draw_new with a status: *out is the draw, NULL on failure. */
+static int sim_draw_make(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_sim_draw **out,
+                         fw_error *err)
 {
     if (!out) return fw_error_set(err, FW_EINVAL, "draw", "NULL argument");
     *out = NULL;
     fw_sim_cache *c = NULL;
-    int rc = fw_sim_cache_new(s, &c, err); /* validation and grid size */
+    int rc = sim_cache_make(s, &c, err); /* validation and grid size */
     if (rc) return rc;
     fw_sim_draw *d = calloc(1, sizeof *d);
     if (d) {
@@ -544,6 +549,17 @@ int fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replicatio
     if (rc) { fw_sim_draw_free(d); return rc; }
     *out = d;
     return FW_OK;
+}
+
+fw_sim_draw *fw_sim_draw_new(const fw_sim_scenario *s, uint64_t seed, uint64_t replication, fw_error *err)
+{
+    fw_sim_draw *d = NULL;
+    int rc = sim_draw_make(s, seed, replication, &d, err);
+    if (rc != FW_OK) {
+        if (err) err->code = rc;
+        return NULL;
+    }
+    return d;
 }
 
 static int run_core(const fw_sim_scenario *s, fw_sim_cache *c, fw_rng *rng, fw_sim_result *out, fw_error *err);

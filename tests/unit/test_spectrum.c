@@ -1,7 +1,7 @@
 /* Wave spectra and moments.
  * Expected values: closed forms of the moments (m_n = (a/4) b^((n-4)/4) Gamma(1-n/4)
  * for S = a w^-5 exp(-b w^-4), derived by the substitution u = b w^-4), the
- * issue's stated Eq. 5.38 check (Hs = 2 m, Tz = 8 s: m0 = 0.24950 m^2), an
+ * stated Eq. 5.38 check (Hs = 2 m, Tz = 8 s: m0 = 0.24950 m^2), an
  * independent fine-grid quadrature written in this test, and the published
  * Goda/DNV approximation of the JONSWAP normalisation. */
 #include <check.h>
@@ -10,7 +10,6 @@
 
 #include "fairway.h"
 
-#define PI 3.14159265358979323846
 
 /* naive composite Simpson of w^n S(w) on [lo, hi] with m (even) intervals,
  * in log-frequency to resolve the steep low-frequency flank */
@@ -48,35 +47,35 @@ START_TEST(pm_modified_eq_5_38)
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 0), m0, 1e-15);
     ck_assert_double_eq_tol(ref_moment(&s, 0, 0.05, 200.0, 20000), m0, 1e-9);
     /* Tz from the exact moments: 2 pi Tz / (497 pi)^(1/4) (0.045% below Tz) */
-    double tz = 2.0 * PI * sqrt(fw_spectrum_moment_exact(&s, 0) / fw_spectrum_moment_exact(&s, 2));
-    ck_assert_double_eq_tol(tz, 2.0 * PI * 8.0 / pow(497.0 * PI, 0.25), 1e-12);
+    double tz = 2.0 * FW_PI * sqrt(fw_spectrum_moment_exact(&s, 0) / fw_spectrum_moment_exact(&s, 2));
+    ck_assert_double_eq_tol(tz, 2.0 * FW_PI * 8.0 / pow(497.0 * FW_PI, 0.25), 1e-12);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 2), ref_moment(&s, 2, 0.05, 2e4, 40000), 1e-6);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, -1), ref_moment(&s, -1, 0.05, 200.0, 20000), 1e-9);
     ck_assert(isinf(fw_spectrum_moment_exact(&s, 4)));
     /* peak at wp^4 = (4/5) 497 / Tz^4 */
     double wp = pow(0.8 * 497.0, 0.25) / 8.0;
-    ck_assert_double_eq_tol(s.wp, wp, 1e-15);
+    ck_assert_double_eq_tol(s.wp_rad_s, wp, 1e-15);
     ck_assert(fw_spectrum_eval(&s, wp) > fw_spectrum_eval(&s, wp * (1 + 1e-4)));
     ck_assert(fw_spectrum_eval(&s, wp) > fw_spectrum_eval(&s, wp * (1 - 1e-4)));
 }
 END_TEST
 
-/* The acceptance check, on the CLI's default grid (400 points, 0.1 wp .. 20 wp). */
+/* The Eq. 5.38 check (Hs = 2 m, Tz = 8 s), on the CLI's default grid (400 points, 0.1 wp .. 20 wp). */
 START_TEST(pm_modified_sampled_moments)
 {
     fw_spectrum s = make(FW_SPECTRUM_PM_MODIFIED, 2.0, 8.0, 0.0, 0.0);
     enum { N = 400 };
     double w[N], v[N];
-    ck_assert_int_eq(fw_grid_uniform(0.1 * s.wp, 20.0 * s.wp, N, w, NULL), FW_OK);
+    ck_assert_int_eq(fw_grid_uniform(0.1 * s.wp_rad_s, 20.0 * s.wp_rad_s, N, w, NULL), FW_OK);
     fw_spectrum_eval_n(&s, w, v, N);
     fw_moments m;
     ck_assert_int_eq(fw_moments_sampled(w, v, N, 0, &m, NULL), FW_OK);
     ck_assert(fabs(m.m0 / 0.24950 - 1.0) < 1e-3);
     ck_assert(fabs(m.tz_s / 8.0 - 1.0) < 5e-3);
     ck_assert_double_eq_tol(m.hm0_m, 4.0 * sqrt(m.m0), 1e-15);
-    ck_assert_double_eq_tol(m.t01_s, 2.0 * PI * m.m0 / m.m1, 1e-12);
-    ck_assert_double_eq_tol(m.te_s, 2.0 * PI * m.m_1 / m.m0, 1e-12);
-    ck_assert(fabs(m.tp_s - 2.0 * PI / s.wp) < 2.0 * PI / s.wp * 0.03); /* grid spacing */
+    ck_assert_double_eq_tol(m.t01_s, 2.0 * FW_PI * m.m0 / m.m1, 1e-12);
+    ck_assert_double_eq_tol(m.te_s, 2.0 * FW_PI * m.m_1 / m.m0, 1e-12);
+    ck_assert(fabs(m.tp_s - 2.0 * FW_PI / s.wp_rad_s) < 2.0 * FW_PI / s.wp_rad_s * 0.03); /* grid spacing */
     /* Simpson on the same grid agrees with the trapezoid rule closely */
     fw_moments ms;
     ck_assert_int_eq(fw_moments_sampled(w, v, N, 1, &ms, NULL), FW_OK);
@@ -89,20 +88,20 @@ START_TEST(bretschneider_closed_forms)
     fw_spectrum s = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 10.0, 0.0);
     ck_assert_double_eq_tol(fw_spectrum_moment_exact(&s, 0), 9.0 / 16.0, 1e-15);
     ck_assert_double_eq_tol(ref_moment(&s, 0, 0.05, 400.0, 20000), 9.0 / 16.0, 1e-9);
-    ck_assert_double_eq_tol(s.wp, 2.0 * PI / 10.0, 1e-15);
+    ck_assert_double_eq_tol(s.wp_rad_s, 2.0 * FW_PI / 10.0, 1e-15);
     /* given Tz instead: the spectral moments return that Tz exactly */
     fw_spectrum z = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 7.0, 0.0, 0.0);
-    double tz = 2.0 * PI * sqrt(fw_spectrum_moment_exact(&z, 0) / fw_spectrum_moment_exact(&z, 2));
+    double tz = 2.0 * FW_PI * sqrt(fw_spectrum_moment_exact(&z, 0) / fw_spectrum_moment_exact(&z, 2));
     ck_assert_double_eq_tol(tz, 7.0, 1e-12);
     /* the modified PM of Eq. 5.38 is a Bretschneider shape with its own m0 */
     fw_spectrum p = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 7.0, 0.0, 0.0);
-    fw_spectrum b = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 2.0 * PI / p.wp, 0.0);
+    fw_spectrum b = make(FW_SPECTRUM_BRETSCHNEIDER, 3.0, 0.0, 2.0 * FW_PI / p.wp_rad_s, 0.0);
     for (double w = 0.3; w < 3.0; w += 0.1) {
         double ratio = fw_spectrum_eval(&p, w) / fw_spectrum_eval(&b, w);
         ck_assert_double_eq_tol(ratio, 124.0 / 497.0 * 4.0, 1e-12);
     }
     /* PM-modified given tp_s: the same spectrum as given the equivalent tz_s */
-    fw_spectrum q = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 0.0, 2.0 * PI / p.wp, 0.0);
+    fw_spectrum q = make(FW_SPECTRUM_PM_MODIFIED, 3.0, 0.0, 2.0 * FW_PI / p.wp_rad_s, 0.0);
     ck_assert_double_eq_tol(q.b, p.b, 1e-14 * p.b);
 }
 END_TEST
@@ -124,8 +123,8 @@ START_TEST(jonswap_normalisation)
          * DNV gives for 1 <= gamma <= 7 (it degrades above: 0.140 vs 0.230 at 20) */
         if (gammas[i] <= 7.0) ck_assert(fabs(j.norm / (1.0 - 0.287 * log(gammas[i])) - 1.0) < 0.02);
         /* the peak stays at wp */
-        ck_assert(fw_spectrum_eval(&j, j.wp) > fw_spectrum_eval(&j, j.wp * 1.001));
-        ck_assert(fw_spectrum_eval(&j, j.wp) > fw_spectrum_eval(&j, j.wp * 0.999));
+        ck_assert(fw_spectrum_eval(&j, j.wp_rad_s) > fw_spectrum_eval(&j, j.wp_rad_s * 1.001));
+        ck_assert(fw_spectrum_eval(&j, j.wp_rad_s) > fw_spectrum_eval(&j, j.wp_rad_s * 0.999));
     }
     fw_spectrum d = make(FW_SPECTRUM_JONSWAP, 2.5, 0.0, 9.0, 0.0);
     ck_assert_double_eq(d.gamma, 3.3);
