@@ -17,9 +17,6 @@ int cmd_optimize(int argc, char **argv);
 int cmd_chart(int argc, char **argv);
 /* fairway guideline CASE.json [--format json|table] [--tables] [-o FILE] */
 int cmd_guideline(int argc, char **argv);
-/* The JSON that `fairway guideline CASE.json` writes, computed from the case file `in` (warnings printed on
- * stderr); *out is the caller's (cJSON_Delete). 0 or an exit status (message printed). */
-int guideline_result_json(const char *in, cJSON **out);
 /* fairway criterion --probability P | --per-transit p | --intensity L --years N
  *                   --transits-per-year n [--events K] [--exactly] [--format json|table] [-o FILE] */
 int cmd_criterion(int argc, char **argv);

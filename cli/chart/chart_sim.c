@@ -8,7 +8,7 @@
 
 #include "chart/chart_sim.h"
 #include "util.h"
-#include "cli.h" /* guideline_result_json: moves to cli/result/ */
+#include "result/guideline.h"
 
 #define SIM_MAXV 64
 
@@ -420,7 +420,7 @@ static int chart_guideline(const char *in, int depth, chart **out)
     if (cJSON_GetObjectItemCaseSensitive(root, "ship")) { /* a case: compute */
         cJSON_Delete(root);
         root = NULL;
-        if ((rc = guideline_result_json(in, &root))) return rc;
+        if ((rc = result_guideline(in, &root))) return rc;
     }
     const char *q = depth ? "depth" : "width";
     const cJSON *o = cJSON_GetObjectItemCaseSensitive(root, q);
