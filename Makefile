@@ -89,7 +89,7 @@ $(BUILD)/gen/web_assets.c: $(WEB_SRC) tools/embed.sh | $(BUILD)
 	@mkdir -p $(dir $@)
 	sh tools/embed.sh $(WEB_SRC) > $@.tmp && mv $@.tmp $@
 
-$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/cmd/web_assets.h
+$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/report/web_assets.h
 	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -c $< -o $@
 
 $(BIN): $(CLI_OBJ) $(WEB_OBJ) $(LIB)

@@ -17,7 +17,7 @@ typedef struct scen {
 } scen;
 
 typedef struct results {
-    cJSON *root;
+    const cJSON *root; /* the caller's */
     scen *s;
     size_t n;
     double days;
@@ -25,7 +25,6 @@ typedef struct results {
 
 static void results_free(results *r)
 {
-    cJSON_Delete(r->root);
     free(r->s);
     memset(r, 0, sizeof *r);
 }
@@ -41,12 +40,11 @@ static int num(const char *in, const cJSON *o, const char *where, const char *ke
     return 0;
 }
 
-/* The scenarios of a results JSON (fairway optimize or simulate -o FILE). */
-static int load_results(const char *in, results *r)
+/* The scenarios of a results JSON (fairway optimize or simulate -o FILE), read from `in`. */
+static int load_results(const char *in, const cJSON *root, results *r)
 {
     memset(r, 0, sizeof *r);
-    r->root = cli_load_json(in);
-    if (!r->root) return EXIT_USAGE;
+    r->root = root;
     const cJSON *a = cJSON_GetObjectItemCaseSensitive(r->root, "scenarios");
     if (!cJSON_IsArray(a) || cJSON_GetArraySize(a) < 1) {
         cli_error("%s: scenarios: missing (expected the JSON written by fairway optimize or simulate)", in);
@@ -165,10 +163,10 @@ static int finish(chart *c, int bad, chart **out)
 
 /* waiting (what 0) or operation cost (what 1) against ships per year, a line per bed level, at one speed
  * (thesis Fig. 6.10, 6.11). */
-static int chart_against_ships(const char *in, const chart_sim_opts *o, int what, chart **out)
+static int chart_against_ships(const char *in, const cJSON *root, const chart_sim_opts *o, int what, chart **out)
 {
     results r;
-    int rc = load_results(in, &r);
+    int rc = load_results(in, root, &r);
     if (rc) return rc;
     double speed;
     if ((rc = pick_speed(in, &r, o, &speed))) { results_free(&r); return rc; }
@@ -213,10 +211,10 @@ static int chart_against_ships(const char *in, const chart_sim_opts *o, int what
 
 /* Total cost against bed level: a line per traffic level at one speed (Fig. 6.12), or with --ships a line per
  * speed at one traffic level (Fig. 6.13); the least cost of each line marked. */
-static int chart_cost(const char *in, const chart_sim_opts *o, chart **out)
+static int chart_cost(const char *in, const cJSON *root, const chart_sim_opts *o, chart **out)
 {
     results r;
-    int rc = load_results(in, &r);
+    int rc = load_results(in, root, &r);
     if (rc) return rc;
     double beds[SIM_MAXV], ships[SIM_MAXV], speeds[SIM_MAXV], x[SIM_MAXV], y[SIM_MAXV];
     size_t nb = distinct(&r, 0, beds), nn = distinct(&r, 2, ships), nv = distinct(&r, 1, speeds);
@@ -298,10 +296,10 @@ static int chart_cost(const char *in, const chart_sim_opts *o, chart **out)
 }
 
 /* The running mean of the waiting time against the number of replications (Fig. 6.9), from fairway simulate. */
-static int chart_convergence(const char *in, chart **out)
+static int chart_convergence(const char *in, const cJSON *root, chart **out)
 {
     results r;
-    int rc = load_results(in, &r);
+    int rc = load_results(in, root, &r);
     if (rc) return rc;
     const cJSON *a = cJSON_GetObjectItemCaseSensitive(r.root, "running_mean_waiting_h");
     const cJSON *s0 = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(r.root, "scenarios"), 0);
@@ -346,15 +344,12 @@ static int chart_convergence(const char *in, chart **out)
 }
 
 /* The generated water-level statistics against the targets (Table 6.1), from fairway simulate or optimize. */
-static int chart_tide(const char *in, chart **out)
+static int chart_tide(const char *in, const cJSON *root, chart **out)
 {
-    cJSON *root = cli_load_json(in);
-    if (!root) return EXIT_USAGE;
     const cJSON *g = cJSON_GetObjectItemCaseSensitive(root, "generation_checks");
     const cJSON *w = g ? cJSON_GetObjectItemCaseSensitive(g, "water_level") : NULL;
     if (!w) {
         cli_error("%s: generation_checks.water_level: missing (expected the JSON written by fairway simulate or optimize)", in);
-        cJSON_Delete(root);
         return EXIT_USAGE;
     }
     double gen[3], tgt[3] = {NAN, NAN, NAN};
@@ -365,7 +360,7 @@ static int chart_tide(const char *in, chart **out)
     for (int k = 0; t && k < 3 && !rc; k++) rc = num(in, t, "generation_checks.water_level.targets", keys[k], &tgt[k]);
     const cJSON *rec = cJSON_GetObjectItemCaseSensitive(w, "record");
     int is_record = cJSON_IsString(rec) && strstr(rec->valuestring, "record") != NULL;
-    if (rc) { cJSON_Delete(root); return rc; }
+    if (rc) return rc;
     static const char *const cats[3] = {"P99% (exceeded 99%)", "mean", "P1% (exceeded 1%)"};
     double xg[3], xt[3], hi = 0.0;
     for (int k = 0; k < 3; k++) {
@@ -399,7 +394,6 @@ static int chart_tide(const char *in, chart **out)
         }
     }
     if (!bad) chart_legend(c, CHART_LEGEND_TOP_LEFT);
-    cJSON_Delete(root);
     return finish(c, bad, out);
 }
 
@@ -412,21 +406,12 @@ static const char *method_label(const char *key)
 /* Guideline widths (depth 0) or depths (depth 1) by method: the sum of the allowances, the range of a method
  * that gives one, the lumped ratio's depth; from a guideline case (computed as fairway guideline does) or from
  * the JSON it writes. */
-static int chart_guideline(const char *in, int depth, chart **out)
+static int chart_guideline(const char *in, const cJSON *root, int depth, chart **out)
 {
-    cJSON *root = cli_load_json(in);
-    if (!root) return EXIT_USAGE;
-    int rc = 0;
-    if (cJSON_GetObjectItemCaseSensitive(root, "ship")) { /* a case: compute */
-        cJSON_Delete(root);
-        root = NULL;
-        if ((rc = result_guideline(in, &root))) return rc;
-    }
     const char *q = depth ? "depth" : "width";
     const cJSON *o = cJSON_GetObjectItemCaseSensitive(root, q);
     if (!cJSON_IsObject(o)) {
         cli_error("%s: %s: no guideline %ss (the case has no %s object)", in, q, q, q);
-        cJSON_Delete(root);
         return EXIT_USAGE;
     }
     const char *lab[8];
@@ -462,7 +447,6 @@ static int chart_guideline(const char *in, int depth, chart **out)
     }
     if (!n) {
         cli_error("%s: %s: no method results", in, q);
-        cJSON_Delete(root);
         return EXIT_USAGE;
     }
     double unit = 0.0;
@@ -522,7 +506,6 @@ static int chart_guideline(const char *in, int depth, chart **out)
         bad = chart_annotate(c, xlum[i], lum[i] + 0.045 * ytop, v, CHART_ANCHOR_MIDDLE) < 0;
     }
     if (!bad) chart_legend(c, CHART_LEGEND_TOP_RIGHT);
-    cJSON_Delete(root);
     return finish(c, bad, out);
 }
 
@@ -535,15 +518,30 @@ int chart_sim_has(const char *kind)
     return 0;
 }
 
-int chart_sim_make(const char *kind, const char *in, const chart_sim_opts *o, chart **out)
+int chart_sim_make_json(const char *kind, const char *in, const cJSON *root, const chart_sim_opts *o, chart **out)
 {
-    if (!strcmp(kind, "sim-waiting")) return chart_against_ships(in, o, 0, out);
-    if (!strcmp(kind, "sim-opcost")) return chart_against_ships(in, o, 1, out);
-    if (!strcmp(kind, "sim-cost")) return chart_cost(in, o, out);
-    if (!strcmp(kind, "sim-convergence")) return chart_convergence(in, out);
-    if (!strcmp(kind, "sim-tide")) return chart_tide(in, out);
-    if (!strcmp(kind, "guideline-width")) return chart_guideline(in, 0, out);
-    if (!strcmp(kind, "guideline-depth")) return chart_guideline(in, 1, out);
+    if (!strcmp(kind, "sim-waiting")) return chart_against_ships(in, root, o, 0, out);
+    if (!strcmp(kind, "sim-opcost")) return chart_against_ships(in, root, o, 1, out);
+    if (!strcmp(kind, "sim-cost")) return chart_cost(in, root, o, out);
+    if (!strcmp(kind, "sim-convergence")) return chart_convergence(in, root, out);
+    if (!strcmp(kind, "sim-tide")) return chart_tide(in, root, out);
+    if (!strcmp(kind, "guideline-width")) return chart_guideline(in, root, 0, out);
+    if (!strcmp(kind, "guideline-depth")) return chart_guideline(in, root, 1, out);
     cli_error("chart: unknown KIND '%s'", kind);
     return EXIT_USAGE;
+}
+
+int chart_sim_make(const char *kind, const char *in, const chart_sim_opts *o, chart **out)
+{
+    cJSON *root = cli_load_json(in);
+    if (!root) return EXIT_USAGE;
+    if (!strncmp(kind, "guideline-", 10) && cJSON_GetObjectItemCaseSensitive(root, "ship")) { /* a case: compute */
+        cJSON_Delete(root);
+        root = NULL;
+        int rc = result_guideline(in, &root);
+        if (rc) return rc;
+    }
+    int rc = chart_sim_make_json(kind, in, root, o, out);
+    cJSON_Delete(root);
+    return rc;
 }

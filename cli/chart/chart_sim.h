@@ -3,6 +3,8 @@
 #ifndef FAIRWAY_CLI_CHART_SIM_H
 #define FAIRWAY_CLI_CHART_SIM_H
 
+#include <cJSON.h>
+
 #include "chart/chart.h"
 
 /* Options of these kinds; NAN = not given. */
@@ -15,7 +17,11 @@ typedef struct chart_sim_opts {
 
 /* 1 if KIND is one of these kinds. */
 int chart_sim_has(const char *kind);
-/* Build the chart of KIND from the file `in`; 0 or an exit status (message printed). */
+/* Build the chart of KIND from the file `in` (a guideline case is computed as fairway guideline does); 0 or an
+ * exit status (message printed). */
 int chart_sim_make(const char *kind, const char *in, const chart_sim_opts *o, chart **out);
+/* The same from results already in memory: root is the JSON of fairway optimize / simulate / guideline (the
+ * caller's), `in` names it in messages. */
+int chart_sim_make_json(const char *kind, const char *in, const cJSON *root, const chart_sim_opts *o, chart **out);
 
 #endif
