@@ -48,7 +48,7 @@ HEADERS  := $(wildcard core/include/*.h core/include/fairway/*.h core/*/*.h)
 CLI_HEADERS := $(wildcard cli/*.h cli/*/*.h)
 
 # The report's page sources, embedded into the CLI as C byte arrays (tools/embed.sh).
-WEB_SRC  := web/index.html web/report.css web/report.js wasm/api.js
+WEB_SRC  := web/index.html web/report.css web/report.js web/whatif.js wasm/api.js
 WEB_OBJ  := $(BUILD)/gen/web_assets.o
 
 LIB := $(BUILD)/libfairway.a

@@ -102,6 +102,7 @@ int page_build(cli_text *b, const char *title, const char *results_json, const c
         else if (k == 4 && !strncmp(name, "WASM", 4)) page_script(b, wasm, wasm_n);
         else if (k == 3 && !strncmp(name, "API", 3)) page_script(b, (const char *)fw_web_api_js, fw_web_api_js_len);
         else if (k == 2 && !strncmp(name, "JS", 2)) page_script(b, (const char *)fw_web_report_js, fw_web_report_js_len);
+        else if (k == 6 && !strncmp(name, "WHATIF", 6)) page_script(b, (const char *)fw_web_whatif_js, fw_web_whatif_js_len);
         else { cli_error("web/index.html: unknown placeholder {{%.*s}}", (int)k, name); return EXIT_COMPUTE; }
         i = (size_t)(c - t) + 2;
     }
