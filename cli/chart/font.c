@@ -10,7 +10,8 @@
 #include <math.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "fairway/common.h"
+
 #define MAXPTS 256
 
 typedef struct glyph {
@@ -269,7 +270,7 @@ static void run_glyph(emitter *e, const char *p)
             int k = (int)ceil(fabs(a1 - a0) / 12.0);
             if (k < 2) k = 2;
             for (int i = 0; i <= k; i++) {
-                double a = (a0 + (a1 - a0) * i / k) * PI / 180.0;
+                double a = (a0 + (a1 - a0) * i / k) * FW_PI / 180.0;
                 put(e, cx + rx * cos(a), cy + ry * sin(a));
             }
         } else {

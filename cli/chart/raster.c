@@ -6,8 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fairway/common.h"
+
 #define SUB 16
-#define PI 3.14159265358979323846
 
 raster *raster_new(int w, int h, uint32_t rgb)
 {
@@ -97,7 +98,7 @@ void raster_path_circle(raster_path *p, double cx, double cy, double r)
     if (k < 8) k = 8;
     if (k > 64) k = 64;
     for (int i = 0; i < k; i++) {
-        double a = 2.0 * PI * i / k;
+        double a = 2.0 * FW_PI * i / k;
         q[2 * i] = cx + r * cos(a);
         q[2 * i + 1] = cy + r * sin(a);
     }
