@@ -8,6 +8,18 @@
 #include "chart/chart_case.h"
 #include "case/transit_case.h"
 
+/* Hand the chart c over, or free it: rc an exit status already reported, bad an allocation failure. */
+static int finish(chart *c, int rc, int bad, chart **out)
+{
+    if (rc || bad) {
+        chart_free(c);
+        if (!rc) { cli_error("out of memory"); rc = EXIT_COMPUTE; }
+        return rc;
+    }
+    *out = c;
+    return 0;
+}
+
 static int chart_spectrum(const char *in, double kc_max, chart **out)
 {
     (void)kc_max;
@@ -183,9 +195,7 @@ static int chart_beta_hs(const char *in, double kc_max, chart **out)
     bad = bad || chart_axis_range(c, CHART_Y, 0.0, ceil(11.0 * fmax(ymax, 1.2)) / 10.0) < 0;
     chart_legend(c, CHART_LEGEND_TOP_LEFT);
     transit_case_free(&tc);
-    if (rc || bad) { chart_free(c); if (!rc) { cli_error("out of memory"); rc = EXIT_COMPUTE; } return rc; }
-    *out = c;
-    return 0;
+    return finish(c, rc, bad, out);
 }
 
 /* Required depth/draft against Tz for several Hs (thesis Fig. 5.15), with the PIANC ratios. */
@@ -233,9 +243,7 @@ static int chart_depth_ratio(const char *in, double kc_max, chart **out)
     }
     free(cells);
     transit_case_free(&tc);
-    if (rc || bad) { chart_free(c); if (!rc) { cli_error("out of memory"); rc = EXIT_COMPUTE; } return rc; }
-    *out = c;
-    return 0;
+    return finish(c, rc, bad, out);
 }
 
 /* Entrance policy heat map: largest admissible draft over Hs x Tz. */
@@ -284,9 +292,7 @@ static int chart_policy(const char *in, double kc_max, chart **out)
     }
     free(cells);
     transit_case_free(&tc);
-    if (rc || bad) { chart_free(c); if (!rc) { cli_error("out of memory"); rc = EXIT_COMPUTE; } return rc; }
-    *out = c;
-    return 0;
+    return finish(c, rc, bad, out);
 }
 
 /* Wave spectrum and response spectrum of the critical point (same units, per unit absolute frequency). */
@@ -337,9 +343,7 @@ static int chart_response(const char *in, double kc_max, chart **out)
     free(sw);
     free(sr);
     transit_case_free(&tc);
-    if (rc || bad) { chart_free(c); if (!rc) { cli_error("out of memory"); rc = EXIT_COMPUTE; } return rc; }
-    *out = c;
-    return 0;
+    return finish(c, rc, bad, out);
 }
 
 

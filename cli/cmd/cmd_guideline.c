@@ -203,6 +203,20 @@ static void text_depth(cli_text *t, const guideline_case *g, const guideline_out
     }
 }
 
+/* Write the text t (then freed) to out; "out of memory formatting the WHAT" if it could not be built. */
+static int write_formatted(const char *out, cli_text *t, const char *what)
+{
+    int rc;
+    if (t->oom) {
+        cli_error("out of memory formatting the %s", what);
+        rc = EXIT_COMPUTE;
+    } else {
+        rc = cli_write_output(out, t->s ? t->s : "");
+    }
+    cli_text_free(t);
+    return rc;
+}
+
 static int write_text(const char *out, const guideline_case *g, const guideline_outcome *o)
 {
     cli_text t = {0};
@@ -213,15 +227,7 @@ static int write_text(const char *out, const guideline_case *g, const guideline_
         cli_text_printf(&t, "\nwarnings:\n");
         for (size_t i = 0; i < o->nwarn; i++) cli_text_printf(&t, "  %s\n", o->warn[i]);
     }
-    int rc;
-    if (t.oom) {
-        cli_error("out of memory formatting the result");
-        rc = EXIT_COMPUTE;
-    } else {
-        rc = cli_write_output(out, t.s ? t.s : "");
-    }
-    cli_text_free(&t);
-    return rc;
+    return write_formatted(out, &t, "result");
 }
 
 /* ---------------------------------------------------------------- tables */
@@ -292,15 +298,7 @@ static int write_tables(const char *out, const fw_gl_tables *tab, int json)
         }
     }
     if (fw_gl_tables_override_count(tab)) cli_text_printf(&t, "\n* overridden by the case file\n");
-    int rc;
-    if (t.oom) {
-        cli_error("out of memory formatting the tables");
-        rc = EXIT_COMPUTE;
-    } else {
-        rc = cli_write_output(out, t.s ? t.s : "");
-    }
-    cli_text_free(&t);
-    return rc;
+    return write_formatted(out, &t, "tables");
 }
 
 /* ------------------------------------------------------------------ main */

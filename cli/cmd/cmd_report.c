@@ -85,7 +85,8 @@ static void attach_climate(cJSON *results, const char *simfile)
 }
 
 /* Run a command of the CLI on argv and read back the JSON it wrote to json_file into *out. Only the steps that
- * have no result function on this branch go this way (step_ukc, step_policy, step_optimize, step_simulate). */
+ * have no result function on this branch go this way (step_ukc, step_policy, and step_sim for optimize and
+ * simulate). */
 static int run_json(int (*fn)(int, char **), int argc, const char **argv, const char *json_file, cJSON **out)
 {
     *out = NULL;
@@ -131,26 +132,17 @@ static int step_policy(const project *p, const report_dir *d, cJSON **out)
     return run_json(cmd_policy, 4, a, f, out);
 }
 
-/* fairway optimize on the simulation case (reps 0: the case's replications) */
-static int step_optimize(const project *p, const report_dir *d, size_t reps, size_t threads, cJSON **out)
+/* fairway optimize (name "optimize") or fairway simulate ("simulate": the case's scenario and its convergence)
+ * on the simulation case; reps 0: the case's replications */
+static int step_sim(const project *p, const report_dir *d, const char *name, int (*fn)(int, char **), size_t reps,
+                    size_t threads, cJSON **out)
 {
     char f[1024], sreps[32], sthr[32];
-    scratch(f, sizeof f, d, "optimize.json");
+    snprintf(f, sizeof f, "%s/%s.json", d->data, name);
     snprintf(sthr, sizeof sthr, "%zu", threads);
     snprintf(sreps, sizeof sreps, "%zu", reps);
-    const char *a[] = {"optimize", p->path[SRC_SIMULATION], "-o", f, "--quiet", "--threads", sthr, "--replications", sreps};
-    return run_json(cmd_optimize, reps ? 9 : 7, a, f, out);
-}
-
-/* fairway simulate on the simulation case: the case's scenario and its convergence */
-static int step_simulate(const project *p, const report_dir *d, size_t reps, size_t threads, cJSON **out)
-{
-    char f[1024], sreps[32], sthr[32];
-    scratch(f, sizeof f, d, "simulate.json");
-    snprintf(sthr, sizeof sthr, "%zu", threads);
-    snprintf(sreps, sizeof sreps, "%zu", reps);
-    const char *a[] = {"simulate", p->path[SRC_SIMULATION], "-o", f, "--quiet", "--threads", sthr, "--replications", sreps};
-    return run_json(cmd_simulate, reps ? 9 : 7, a, f, out);
+    const char *a[] = {name, p->path[SRC_SIMULATION], "-o", f, "--quiet", "--threads", sthr, "--replications", sreps};
+    return run_json(fn, reps ? 9 : 7, a, f, out);
 }
 
 /* The computations, their results gathered into results: the single transit and the what-if table, the
@@ -178,11 +170,11 @@ static int compute(const project *p, const report_dir *d, size_t reps, size_t th
         snprintf(sreps, sizeof sreps, "%zu", reps);
         report_progress(quiet, "lifetime simulation (fairway optimize %s, %s replications, %zu threads)",
                         p->path[SRC_SIMULATION], reps ? sreps : "the case's", threads);
-        if ((rc = step_optimize(p, d, reps, threads, &j)) ||
+        if ((rc = step_sim(p, d, "optimize", cmd_optimize, reps, threads, &j)) ||
             (rc = attach_pair(results, "simulation_case", p->path[SRC_SIMULATION], "optimize", j)))
             return rc;
         report_progress(quiet, "the case's scenario and its convergence (fairway simulate %s)", p->path[SRC_SIMULATION]);
-        if ((rc = step_simulate(p, d, reps, threads, &j))) return rc;
+        if ((rc = step_sim(p, d, "simulate", cmd_simulate, reps, threads, &j))) return rc;
         cJSON_AddItemToObject(results, "simulate", j);
         attach_climate(results, p->path[SRC_SIMULATION]);
     }
