@@ -48,7 +48,7 @@ HEADERS  := $(wildcard core/include/*.h core/include/fairway/*.h core/*/*.h)
 CLI_HEADERS := $(wildcard cli/*.h cli/*/*.h)
 
 # The report's page sources, embedded into the CLI as C byte arrays (tools/embed.sh).
-WEB_SRC  := web/index.html web/report.css web/report.js wasm/api.js
+WEB_SRC  := web/index.html web/report.css web/report.js web/whatif.js wasm/api.js
 WEB_OBJ  := $(BUILD)/gen/web_assets.o
 
 LIB := $(BUILD)/libfairway.a
@@ -89,7 +89,7 @@ $(BUILD)/gen/web_assets.c: $(WEB_SRC) tools/embed.sh | $(BUILD)
 	@mkdir -p $(dir $@)
 	sh tools/embed.sh $(WEB_SRC) > $@.tmp && mv $@.tmp $@
 
-$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/cmd/web_assets.h
+$(WEB_OBJ): $(BUILD)/gen/web_assets.c cli/report/web_assets.h
 	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -c $< -o $@
 
 $(BIN): $(CLI_OBJ) $(WEB_OBJ) $(LIB)
@@ -219,6 +219,6 @@ clean:
 # (fixtures/rao), printed as Markdown for docs/strip_theory.md. Run from the repo root:
 #   make BUILD=build/fftw build/fftw/compare_strip && build/fftw/compare_strip [--charts docs/img] [N_STATIONS [N_PANELS]]
 # (--charts DIR also writes the PNG charts of docs/strip_theory.md section 6, via the CLI's chart module).
-COMPARE_STRIP_CHART_OBJ := $(addprefix $(BUILD)/cli/chart/,chart.o chart_png.o raster.o font.o)
+COMPARE_STRIP_CHART_OBJ := $(addprefix $(BUILD)/cli/chart/,chart.o chart_layout.o chart_png.o raster.o font.o)
 $(BUILD)/compare_strip: tools/compare_strip.c $(COMPARE_STRIP_CHART_OBJ) $(LIB) $(HEADERS) cli/chart/chart.h
 	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -o $@ $< $(COMPARE_STRIP_CHART_OBJ) $(LIB) -lpng16 $(LDLIBS_CORE)
