@@ -156,6 +156,22 @@ int cli_get_number(const char *file, const cJSON *obj, const char *where, const 
     return 0;
 }
 
+int cli_get_positive(const char *file, const cJSON *obj, const char *where, const char *key,
+                     int required, double *out, int *present)
+{
+    int got = 0;
+    int rc = cli_get_number(file, obj, where, key, required, out, &got);
+    if (present) *present = got;
+    if (rc || !got) return rc;
+    if (!(*out > 0.0)) {
+        char p[256];
+        field_path(p, sizeof p, where, key);
+        cli_error("%s: %s: must be > 0, got %g", file, p, *out);
+        return EXIT_USAGE;
+    }
+    return 0;
+}
+
 int cli_get_string(const char *file, const cJSON *obj, const char *where, const char *key,
                    int required, const char **out)
 {

@@ -10,7 +10,7 @@
 
 #include "fairway.h"
 
-/* Exit statuses (DESIGN.md). */
+/* Exit statuses (docs/architecture.md: 2 bad input, 1 compute failure). */
 #define EXIT_OK 0
 #define EXIT_COMPUTE 1
 #define EXIT_USAGE 2
@@ -37,6 +37,9 @@ cJSON *cli_load_json(const char *path);
  * whether an optional field was there. */
 int cli_get_number(const char *file, const cJSON *obj, const char *where, const char *key,
                    int required, double *out, int *present);
+/* A number that must be > 0: "PATH: where.key: must be > 0, got V" otherwise. */
+int cli_get_positive(const char *file, const cJSON *obj, const char *where, const char *key,
+                     int required, double *out, int *present);
 int cli_get_string(const char *file, const cJSON *obj, const char *where, const char *key,
                    int required, const char **out);
 int cli_get_object(const char *file, const cJSON *obj, const char *where, const char *key,

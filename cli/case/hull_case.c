@@ -6,19 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Same rule as the RAO table files of cli/transit_case.c (whose helper is static there). */
-
-static int positive(const char *file, const cJSON *o, const char *where, const char *key, double *v, int *got)
-{
-    int rc = cli_get_number(file, o, where, key, 0, v, got);
-    if (rc || !*got) return rc;
-    if (!(*v > 0.0)) {
-        cli_error("%s: %s.%s: must be > 0, got %g", file, where, key, *v);
-        return EXIT_USAGE;
-    }
-    return 0;
-}
-
 /* a core error of fw_hull_from_particulars, its field mapped to where the value came from */
 static int particulars_error(const char *file, const char *pwhere, const fw_error *err, const int *from_ship)
 {
@@ -68,7 +55,7 @@ static int from_particulars(const char *file, const char *where, const cJSON *o,
     static const char *const rk[4] = {"lpp_m", "beam_m", "draft_m", "cb"};
     for (int i = 0; i < 4; i++) {
         int got = 0;
-        if ((rc = positive(file, o, pw, rk[i], req[i], &got))) return rc;
+        if ((rc = cli_get_positive(file, o, pw, rk[i], 0, req[i], &got))) return rc;
         if (got) continue;
         if (!ship) {
             cli_error("%s: %s.%s: missing (expected a number; there is no ship block to take it from)", file, pw, rk[i]);
@@ -78,9 +65,9 @@ static int from_particulars(const char *file, const char *where, const cJSON *o,
         from_ship[i] = 1;
     }
     int got = 0;
-    if ((rc = positive(file, o, pw, "cm", &p.cm, &got))) return rc;
+    if ((rc = cli_get_positive(file, o, pw, "cm", 0, &p.cm, &got))) return rc;
     if (!got && ship && ship->midship_coefficient > 0.0) p.cm = ship->midship_coefficient, from_ship[4] = 1;
-    if ((rc = positive(file, o, pw, "cwp", &p.cwp, &got))) return rc;
+    if ((rc = cli_get_positive(file, o, pw, "cwp", 0, &p.cwp, &got))) return rc;
     if (!got && ship && ship->waterplane_coefficient > 0.0) p.cwp = ship->waterplane_coefficient, from_ship[5] = 1;
     if ((rc = cli_get_number(file, o, pw, "lcb_m", 0, &p.lcb_m, NULL))) return rc;
     if ((rc = cli_get_count(file, o, pw, "n_stations", 0, 5, 10000, &p.n_station, NULL))) return rc;
@@ -103,7 +90,7 @@ static int from_offsets(const char *file, const char *where, const cJSON *o, con
     }
     double lpp = NAN;
     int got = 0;
-    if ((rc = positive(file, o, where, "lpp_m", &lpp, &got))) return rc;
+    if ((rc = cli_get_positive(file, o, where, "lpp_m", 0, &lpp, &got))) return rc;
     if (!got) {
         if (!ship) {
             cli_error("%s: %s.lpp_m: missing (expected a number; there is no ship block to take it from)", file, where);

@@ -43,20 +43,6 @@ void transit_case_free(transit_case *c)
     memset(c, 0, sizeof *c);
 }
 
-static int positive(const char *file, const cJSON *o, const char *where, const char *key, int required,
-                    double *v, int *present)
-{
-    int got = 0;
-    int rc = cli_get_number(file, o, where, key, required, v, &got);
-    if (present) *present = got;
-    if (rc || !got) return rc;
-    if (!(*v > 0.0)) {
-        cli_error("%s: %s%s%s: must be > 0, got %g", file, where, *where ? "." : "", key, *v);
-        return EXIT_USAGE;
-    }
-    return 0;
-}
-
 static int parse_ship(const char *file, const cJSON *root, fw_ship *s)
 {
     const cJSON *o = NULL;
@@ -67,12 +53,12 @@ static int parse_ship(const char *file, const cJSON *root, fw_ship *s)
                                        "dwt_t", NULL};
     if ((rc = cli_check_keys(file, o, "ship", keys))) return rc;
     fw_ship_init(s);
-    if ((rc = positive(file, o, "ship", "lpp_m", 1, &s->lpp_m, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "beam_m", 1, &s->beam_m, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "draft_m", 1, &s->draft_m, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "block_coefficient", 1, &s->block_coefficient, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "waterplane_coefficient", 0, &s->waterplane_coefficient, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "midship_coefficient", 0, &s->midship_coefficient, NULL))) return rc;
+    if ((rc = cli_get_positive(file, o, "ship", "lpp_m", 1, &s->lpp_m, NULL))) return rc;
+    if ((rc = cli_get_positive(file, o, "ship", "beam_m", 1, &s->beam_m, NULL))) return rc;
+    if ((rc = cli_get_positive(file, o, "ship", "draft_m", 1, &s->draft_m, NULL))) return rc;
+    if ((rc = cli_get_positive(file, o, "ship", "block_coefficient", 1, &s->block_coefficient, NULL))) return rc;
+    if ((rc = cli_get_positive(file, o, "ship", "waterplane_coefficient", 0, &s->waterplane_coefficient, NULL))) return rc;
+    if ((rc = cli_get_positive(file, o, "ship", "midship_coefficient", 0, &s->midship_coefficient, NULL))) return rc;
     int got = 0;
     double x = 0.0;
     if ((rc = cli_get_number(file, o, "ship", "critical_point_x_m", 0, &x, &got))) return rc;
@@ -113,9 +99,9 @@ static int parse_channel(const char *file, const cJSON *root, transit_case *c)
         if ((rc = cli_get_string(file, s, where, "name", 0, &name))) return rc;
         snprintf(c->seg_names[i], sizeof c->seg_names[i], "%s", name ? name : "");
         if (name) g->name = c->seg_names[i];
-        if ((rc = positive(file, s, where, "length_m", 1, &g->length_m, NULL))) return rc;
-        if ((rc = positive(file, s, where, "depth_below_datum_m", 1, &g->depth_below_datum_m, NULL))) return rc;
-        if ((rc = positive(file, s, where, "bottom_width_m", 1, &g->bottom_width_m, NULL))) return rc;
+        if ((rc = cli_get_positive(file, s, where, "length_m", 1, &g->length_m, NULL))) return rc;
+        if ((rc = cli_get_positive(file, s, where, "depth_below_datum_m", 1, &g->depth_below_datum_m, NULL))) return rc;
+        if ((rc = cli_get_positive(file, s, where, "bottom_width_m", 1, &g->bottom_width_m, NULL))) return rc;
         if ((rc = cli_get_number(file, s, where, "side_slope", 1, &g->side_slope, NULL))) return rc;
         if ((rc = cli_get_number(file, s, where, "trench_height_m", 0, &g->trench_height_m, NULL))) return rc;
         if ((rc = cli_get_string(file, s, where, "kind", 0, &kind))) return rc;
@@ -425,7 +411,7 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
         rc = EXIT_USAGE;
     }
     if (!rc) rc = cli_get_number(file, transit, "transit", "heading_deg", 0, &course, &have_course);
-    if (!rc) rc = positive(file, transit, "transit", "duration_s", 0, &dur, &have_dur);
+    if (!rc) rc = cli_get_positive(file, transit, "transit", "duration_s", 0, &dur, &have_dur);
     /* wave heading relative to the ship */
     if (!rc) {
         const cJSON *sea = cJSON_GetObjectItemCaseSensitive(root, "sea");

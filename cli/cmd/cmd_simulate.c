@@ -151,15 +151,6 @@ static fw_rao_source *case_rao_factory(const fw_ship *ship, void *ctx, fw_error 
     return transit_case_source_for((const transit_case *)ctx, ship, err);
 }
 
-static int positive(const char *f, const cJSON *o, const char *w, const char *k, int req, double *v)
-{
-    int got = 0;
-    int rc = cli_get_number(f, o, w, k, req, v, &got);
-    if (rc || !got) return rc;
-    if (!(*v > 0.0)) { cli_error("%s: %s.%s: must be > 0, got %g", f, w, k, *v); return EXIT_USAGE; }
-    return 0;
-}
-
 static int bed_ok(const char *f, const char *path, double b)
 {
     if (!(b < 0.0)) {
@@ -213,13 +204,13 @@ static int parse_case(const char *file, sim_case *c)
                                      "midship_coefficient", "critical_point_x_m", "dwt_t", "tonnes_per_cm", NULL};
     if ((rc = cli_check_keys(file, o, "ship", sk))) goto done;
     fw_ship_init(&c->ship);
-    if ((rc = positive(file, o, "ship", "lpp_m", 1, &c->ship.lpp_m))) goto done;
-    if ((rc = positive(file, o, "ship", "beam_m", 1, &c->ship.beam_m))) goto done;
-    if ((rc = positive(file, o, "ship", "draft_m", 1, &c->ship.draft_m))) goto done;
-    if ((rc = positive(file, o, "ship", "block_coefficient", 1, &c->ship.block_coefficient))) goto done;
-    if ((rc = positive(file, o, "ship", "waterplane_coefficient", 0, &c->ship.waterplane_coefficient))) goto done;
-    if ((rc = positive(file, o, "ship", "midship_coefficient", 0, &c->ship.midship_coefficient))) goto done;
-    if ((rc = positive(file, o, "ship", "tonnes_per_cm", 0, &c->tpc))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "lpp_m", 1, &c->ship.lpp_m, NULL))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "beam_m", 1, &c->ship.beam_m, NULL))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "draft_m", 1, &c->ship.draft_m, NULL))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "block_coefficient", 1, &c->ship.block_coefficient, NULL))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "waterplane_coefficient", 0, &c->ship.waterplane_coefficient, NULL))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "midship_coefficient", 0, &c->ship.midship_coefficient, NULL))) goto done;
+    if ((rc = cli_get_positive(file, o, "ship", "tonnes_per_cm", 0, &c->tpc, NULL))) goto done;
     {
         int got = 0;
         double x = 0.0;
@@ -250,9 +241,9 @@ static int parse_case(const char *file, sim_case *c)
         if ((rc = cli_get_string(file, e, w, "name", 0, &nm))) goto done;
         snprintf(c->names[c->nseg], sizeof c->names[0], "%s", nm ? nm : "");
         g->name = nm ? c->names[c->nseg] : NULL;
-        if ((rc = positive(file, e, w, "length_m", 1, &g->length_m))) goto done;
-        if ((rc = positive(file, e, w, "depth_below_datum_m", 1, &g->depth_below_datum_m))) goto done;
-        if ((rc = positive(file, e, w, "bottom_width_m", 1, &g->bottom_width_m))) goto done;
+        if ((rc = cli_get_positive(file, e, w, "length_m", 1, &g->length_m, NULL))) goto done;
+        if ((rc = cli_get_positive(file, e, w, "depth_below_datum_m", 1, &g->depth_below_datum_m, NULL))) goto done;
+        if ((rc = cli_get_positive(file, e, w, "bottom_width_m", 1, &g->bottom_width_m, NULL))) goto done;
         if ((rc = cli_get_number(file, e, w, "side_slope", 1, &g->side_slope, NULL))) goto done;
         if ((rc = cli_get_number(file, e, w, "trench_height_m", 0, &g->trench_height_m, NULL))) goto done;
         g->kind = FW_CHANNEL_AUTO;
@@ -320,13 +311,8 @@ static int parse_case(const char *file, sim_case *c)
                                      "seed", "wait_step_h", "horizon_h", "persistence_h", "sampling",
                                      "others_heading_deg", "level_bin_m", "draft_min_m", NULL};
     if ((rc = cli_check_keys(file, s, "simulation", mk))) goto done;
-    if ((rc = positive(file, s, "simulation", "days", 0, &c->days))) goto done;
-    if ((rc = cli_get_number(file, s, "simulation", "ships_per_year", 1, &c->ships_per_year, NULL))) goto done;
-    if (!(c->ships_per_year > 0.0)) {
-        cli_error("%s: simulation.ships_per_year: must be > 0, got %g", file, c->ships_per_year);
-        rc = EXIT_USAGE;
-        goto done;
-    }
+    if ((rc = cli_get_positive(file, s, "simulation", "days", 0, &c->days, NULL))) goto done;
+    if ((rc = cli_get_positive(file, s, "simulation", "ships_per_year", 1, &c->ships_per_year, NULL))) goto done;
     if ((rc = cli_get_number(file, s, "simulation", "bed_level_m", 1, &c->bed_level_m, NULL))) goto done;
     if ((rc = bed_ok(file, "simulation.bed_level_m", c->bed_level_m))) goto done;
     size_t nrep = 0;
@@ -334,12 +320,12 @@ static int parse_case(const char *file, sim_case *c)
     if ((rc = cli_get_count(file, s, "simulation", "replications", 0, 1, 100000, &nrep, &got))) goto done;
     if (got) c->replications = nrep;
     if ((rc = cli_get_number(file, s, "simulation", "seed", 0, &c->seed, NULL))) goto done;
-    if ((rc = positive(file, s, "simulation", "wait_step_h", 0, &c->wait_step_h))) goto done;
-    if ((rc = positive(file, s, "simulation", "horizon_h", 0, &c->horizon_h))) goto done;
+    if ((rc = cli_get_positive(file, s, "simulation", "wait_step_h", 0, &c->wait_step_h, NULL))) goto done;
+    if ((rc = cli_get_positive(file, s, "simulation", "horizon_h", 0, &c->horizon_h, NULL))) goto done;
     if ((rc = cli_get_number(file, s, "simulation", "persistence_h", 0, &c->persistence_h, NULL))) goto done;
     if ((rc = cli_get_number(file, s, "simulation", "others_heading_deg", 0, &c->others_heading_deg, NULL))) goto done;
-    if ((rc = positive(file, s, "simulation", "level_bin_m", 0, &c->level_bin_m))) goto done;
-    if ((rc = positive(file, s, "simulation", "draft_min_m", 0, &c->draft_min_m))) goto done;
+    if ((rc = cli_get_positive(file, s, "simulation", "level_bin_m", 0, &c->level_bin_m, NULL))) goto done;
+    if ((rc = cli_get_positive(file, s, "simulation", "draft_min_m", 0, &c->draft_min_m, NULL))) goto done;
     const char *smp = NULL;
     if ((rc = cli_get_string(file, s, "simulation", "sampling", 0, &smp))) goto done;
     if (smp && strcmp(smp, "table") && strcmp(smp, "gamma")) {
