@@ -43,78 +43,16 @@ void transit_case_free(transit_case *c)
     memset(c, 0, sizeof *c);
 }
 
-static int parse_ship(const char *file, const cJSON *root, fw_ship *s)
-{
-    const cJSON *o = NULL;
-    int rc = cli_get_object(file, root, "", "ship", 1, &o);
-    if (rc) return rc;
-    static const char *const keys[] = {"name", "lpp_m", "beam_m", "draft_m", "block_coefficient",
-                                       "waterplane_coefficient", "midship_coefficient", "critical_point_x_m",
-                                       "dwt_t", NULL};
-    if ((rc = cli_check_keys(file, o, "ship", keys))) return rc;
-    fw_ship_init(s);
-    if ((rc = cli_get_positive(file, o, "ship", "lpp_m", 1, &s->lpp_m, NULL))) return rc;
-    if ((rc = cli_get_positive(file, o, "ship", "beam_m", 1, &s->beam_m, NULL))) return rc;
-    if ((rc = cli_get_positive(file, o, "ship", "draft_m", 1, &s->draft_m, NULL))) return rc;
-    if ((rc = cli_get_positive(file, o, "ship", "block_coefficient", 1, &s->block_coefficient, NULL))) return rc;
-    if ((rc = cli_get_positive(file, o, "ship", "waterplane_coefficient", 0, &s->waterplane_coefficient, NULL))) return rc;
-    if ((rc = cli_get_positive(file, o, "ship", "midship_coefficient", 0, &s->midship_coefficient, NULL))) return rc;
-    int got = 0;
-    double x = 0.0;
-    if ((rc = cli_get_number(file, o, "ship", "critical_point_x_m", 0, &x, &got))) return rc;
-    if (got) s->critical_point_x_m = x;
-    fw_error err = {0};
-    if (fw_ship_validate(s, &err) != FW_OK) return cli_core_error(file, "ship", &err);
-    return 0;
-}
-
 static int parse_channel(const char *file, const cJSON *root, transit_case *c)
 {
-    const cJSON *o = NULL;
-    int rc = cli_get_object(file, root, "", "channel", 1, &o);
+    case_channel ch;
+    int rc = case_parse_channel(file, root, &ch);
     if (rc) return rc;
-    static const char *const keys[] = {"name", "segments", NULL};
-    if ((rc = cli_check_keys(file, o, "channel", keys))) return rc;
-    const cJSON *arr = cJSON_GetObjectItemCaseSensitive(o, "segments");
-    if (!arr) { cli_error("%s: channel.segments: missing (expected an array of segments)", file); return EXIT_USAGE; }
-    if (!cJSON_IsArray(arr) || cJSON_GetArraySize(arr) < 1 || cJSON_GetArraySize(arr) > 1000) {
-        cli_error("%s: channel.segments: expected an array of 1..1000 segment objects", file);
-        return EXIT_USAGE;
-    }
-    size_t n = (size_t)cJSON_GetArraySize(arr);
-    c->segs = calloc(n, sizeof *c->segs);
-    c->seg_names = calloc(n, sizeof *c->seg_names);
-    if (!c->segs || !c->seg_names) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    c->nseg = n;
-    static const char *const skeys[] = {"name", "length_m", "depth_below_datum_m", "bottom_width_m", "side_slope",
-                                        "trench_height_m", "kind", NULL};
-    size_t i = 0;
-    for (const cJSON *s = arr->child; s; s = s->next, i++) {
-        char where[64];
-        snprintf(where, sizeof where, "channel.segments[%zu]", i);
-        if (!cJSON_IsObject(s)) { cli_error("%s: %s: expected an object", file, where); return EXIT_USAGE; }
-        if ((rc = cli_check_keys(file, s, where, skeys))) return rc;
-        fw_channel_segment *g = &c->segs[i];
-        const char *name = NULL, *kind = NULL;
-        if ((rc = cli_get_string(file, s, where, "name", 0, &name))) return rc;
-        snprintf(c->seg_names[i], sizeof c->seg_names[i], "%s", name ? name : "");
-        if (name) g->name = c->seg_names[i];
-        if ((rc = cli_get_positive(file, s, where, "length_m", 1, &g->length_m, NULL))) return rc;
-        if ((rc = cli_get_positive(file, s, where, "depth_below_datum_m", 1, &g->depth_below_datum_m, NULL))) return rc;
-        if ((rc = cli_get_positive(file, s, where, "bottom_width_m", 1, &g->bottom_width_m, NULL))) return rc;
-        if ((rc = cli_get_number(file, s, where, "side_slope", 1, &g->side_slope, NULL))) return rc;
-        if ((rc = cli_get_number(file, s, where, "trench_height_m", 0, &g->trench_height_m, NULL))) return rc;
-        if ((rc = cli_get_string(file, s, where, "kind", 0, &kind))) return rc;
-        g->kind = FW_CHANNEL_AUTO;
-        fw_error err = {0};
-        if (kind && fw_channel_kind_parse(kind, &g->kind, &err) != FW_OK) {
-            cli_error("%s: %s.kind: %s", file, where, err.message);
-            return EXIT_USAGE;
-        }
-        if (fw_channel_segment_validate(g, &err) != FW_OK) return cli_core_error(file, where, &err);
-    }
+    c->segs = ch.segs;
+    c->seg_names = ch.names;
+    c->nseg = ch.n;
     c->tc.channel.segments = c->segs;
-    c->tc.channel.count = n;
+    c->tc.channel.count = c->nseg;
     return 0;
 }
 
@@ -394,7 +332,7 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
     c->file = file;
     cJSON *root = cli_load_json(file);
     if (!root) return EXIT_USAGE;
-    int rc = parse_ship(file, root, &c->tc.ship);
+    int rc = case_parse_ship(file, root, &c->tc.ship, NULL);
     if (!rc) rc = parse_channel(file, root, c);
     if (!rc) rc = case_parse_sea(file, root, &c->sea, &c->sea_params);
     const cJSON *transit = NULL, *crit = NULL, *sq = NULL;

@@ -3,6 +3,7 @@
 #define FAIRWAY_CLI_TRANSIT_CASE_H
 
 #include "case/case.h"
+#include "case/ship_channel.h"
 #include "fairway/hull.h"
 #include "fairway/strip.h"
 
@@ -14,7 +15,7 @@ typedef struct transit_case {
     const char *file;
     fw_transit_case tc;
     fw_channel_segment *segs;
-    char (*seg_names)[64];
+    char (*seg_names)[CASE_SEG_NAME_MAX];
     size_t nseg;
     fw_spectrum sea;
     fw_sea_params sea_params;

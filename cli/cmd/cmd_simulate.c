@@ -41,9 +41,9 @@ static const char simulate_help[] =
 typedef struct sim_case {
     const char *file;
     fw_ship ship;
-    fw_channel_segment segs[SIM_MAX_SEG], opt[SIM_MAX_SEG];
-    char names[SIM_MAX_SEG][32];
-    size_t nseg;
+    case_channel channel;      /* the existing condition (case_parse_channel) */
+    fw_channel_segment *segs;  /* = channel.segs */
+    size_t nseg;               /* = channel.n */
     double speed_kn, alpha, heading_deg;
     double omega[200];
     size_t n_omega;
@@ -76,6 +76,7 @@ static void sim_case_free(sim_case *c)
     fw_rao_source_free(c->rao_src);
     fw_rao_source_free(c->strip_src);
     transit_case_free(&c->rao);
+    case_channel_free(&c->channel);
     csv_free(&c->lv);
     free(c);
 }
@@ -198,58 +199,11 @@ static int parse_case(const char *file, sim_case *c)
     static const char *const top[] = {"title", "note", "ship", "channel", "transit", "criterion", "rao", "tide",
                                       "waves", "simulation", "costs", "grid", NULL};
     if ((rc = cli_check_keys(file, root, "", top))) goto done;
-    /* ship */
-    if ((rc = cli_get_object(file, root, "", "ship", 1, &o))) goto done;
-    static const char *const sk[] = {"name", "lpp_m", "beam_m", "draft_m", "block_coefficient", "waterplane_coefficient",
-                                     "midship_coefficient", "critical_point_x_m", "dwt_t", "tonnes_per_cm", NULL};
-    if ((rc = cli_check_keys(file, o, "ship", sk))) goto done;
-    fw_ship_init(&c->ship);
-    if ((rc = cli_get_positive(file, o, "ship", "lpp_m", 1, &c->ship.lpp_m, NULL))) goto done;
-    if ((rc = cli_get_positive(file, o, "ship", "beam_m", 1, &c->ship.beam_m, NULL))) goto done;
-    if ((rc = cli_get_positive(file, o, "ship", "draft_m", 1, &c->ship.draft_m, NULL))) goto done;
-    if ((rc = cli_get_positive(file, o, "ship", "block_coefficient", 1, &c->ship.block_coefficient, NULL))) goto done;
-    if ((rc = cli_get_positive(file, o, "ship", "waterplane_coefficient", 0, &c->ship.waterplane_coefficient, NULL))) goto done;
-    if ((rc = cli_get_positive(file, o, "ship", "midship_coefficient", 0, &c->ship.midship_coefficient, NULL))) goto done;
-    if ((rc = cli_get_positive(file, o, "ship", "tonnes_per_cm", 0, &c->tpc, NULL))) goto done;
-    {
-        int got = 0;
-        double x = 0.0;
-        if ((rc = cli_get_number(file, o, "ship", "critical_point_x_m", 0, &x, &got))) goto done;
-        if (got) c->ship.critical_point_x_m = x;
-        fw_error err = {0};
-        if (fw_ship_validate(&c->ship, &err) != FW_OK) { rc = cli_core_error(file, "ship", &err); goto done; }
-    }
+    if ((rc = case_parse_ship(file, root, &c->ship, &c->tpc))) goto done;
     /* channel: the existing condition */
-    if ((rc = cli_get_object(file, root, "", "channel", 1, &o))) goto done;
-    static const char *const ck[] = {"name", "segments", NULL};
-    if ((rc = cli_check_keys(file, o, "channel", ck))) goto done;
-    const cJSON *arr = cJSON_GetObjectItemCaseSensitive(o, "segments");
-    if (!cJSON_IsArray(arr) || cJSON_GetArraySize(arr) < 1 || cJSON_GetArraySize(arr) > SIM_MAX_SEG) {
-        cli_error("%s: channel.segments: expected an array of 1..%d segment objects", file, SIM_MAX_SEG);
-        rc = EXIT_USAGE;
-        goto done;
-    }
-    static const char *const gk[] = {"name", "length_m", "depth_below_datum_m", "bottom_width_m", "side_slope",
-                                     "trench_height_m", NULL};
-    for (const cJSON *e = arr->child; e; e = e->next, c->nseg++) {
-        char w[64];
-        snprintf(w, sizeof w, "channel.segments[%zu]", c->nseg);
-        if (!cJSON_IsObject(e)) { cli_error("%s: %s: expected an object", file, w); rc = EXIT_USAGE; goto done; }
-        if ((rc = cli_check_keys(file, e, w, gk))) goto done;
-        fw_channel_segment *g = &c->segs[c->nseg];
-        const char *nm = NULL;
-        if ((rc = cli_get_string(file, e, w, "name", 0, &nm))) goto done;
-        snprintf(c->names[c->nseg], sizeof c->names[0], "%s", nm ? nm : "");
-        g->name = nm ? c->names[c->nseg] : NULL;
-        if ((rc = cli_get_positive(file, e, w, "length_m", 1, &g->length_m, NULL))) goto done;
-        if ((rc = cli_get_positive(file, e, w, "depth_below_datum_m", 1, &g->depth_below_datum_m, NULL))) goto done;
-        if ((rc = cli_get_positive(file, e, w, "bottom_width_m", 1, &g->bottom_width_m, NULL))) goto done;
-        if ((rc = cli_get_number(file, e, w, "side_slope", 1, &g->side_slope, NULL))) goto done;
-        if ((rc = cli_get_number(file, e, w, "trench_height_m", 0, &g->trench_height_m, NULL))) goto done;
-        g->kind = FW_CHANNEL_AUTO;
-        fw_error err = {0};
-        if (fw_channel_segment_validate(g, &err) != FW_OK) { rc = cli_core_error(file, w, &err); goto done; }
-    }
+    if ((rc = case_parse_channel(file, root, &c->channel))) goto done;
+    c->segs = c->channel.segs;
+    c->nseg = c->channel.n;
     /* transit, criterion, rao */
     if ((rc = cli_get_object(file, root, "", "transit", 1, &o))) goto done;
     static const char *const tk[] = {"speed_kn", NULL};

@@ -1,0 +1,1 @@
+sed -e "s|\"tide.json\"|\"$FIX/campha/tide.json\"|" -e "s|\"waves.json\"|\"$FIX/campha/waves.json\"|" -e '0,/"side_slope": 5/s|"side_slope": 5|"side_slope": 5, "kind": "moat"|' $FIX/campha/case_small.json > c.json; $FAIRWAY simulate c.json --replications 2 --quiet; rc=$?; rm -f c.json; exit $rc
