@@ -12,6 +12,10 @@
 
 #include <stddef.h>
 
+#ifndef FW_PI
+#define FW_PI 3.14159265358979323846
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif

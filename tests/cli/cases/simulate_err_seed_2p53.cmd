@@ -1,0 +1,1 @@
+sed -e "s|\"tide.json\"|\"$FIX/campha/tide.json\"|" -e "s|\"waves.json\"|\"$FIX/campha/waves.json\"|" -e 's|"seed": 1,|"seed": 9007199254740992,|' $FIX/campha/case_small.json > c.json; $FAIRWAY simulate c.json --replications 1 --quiet; rc=$?; rm -f c.json; exit $rc
