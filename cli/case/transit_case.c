@@ -3,9 +3,9 @@
 #include "case/env_json.h"
 
 #include "case/hull_case.h"
+#include "pool.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -494,7 +494,7 @@ int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const 
     return fw_policy_compute(tc, fw_rao_factory_closed_form, NULL, g, alpha, c->grid.omega, c->grid.n, cells, err);
 }
 
-/* ------------------------------------------------------------ strip tables on threads */
+/* ------------------------------------------------------------ strip tables on threads (cli/pool.h) */
 
 typedef struct strip_job {
     const fw_strip_ship *ship;
@@ -505,24 +505,13 @@ typedef struct strip_job {
     int rc;
 } strip_job;
 
-typedef struct strip_pool {
-    strip_job *jobs;
-    size_t n, next;
-    pthread_mutex_t mu;
-} strip_pool;
-
-static void *strip_worker(void *arg)
+static int strip_job_run(size_t i, size_t worker, void *ctx)
 {
-    strip_pool *p = arg;
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        size_t i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        if (i >= p->n) return NULL;
-        strip_job *j = &p->jobs[i];
-        memset(&j->err, 0, sizeof j->err);
-        j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
-    }
+    strip_job *j = &((strip_job *)ctx)[i];
+    (void)worker;
+    memset(&j->err, 0, sizeof j->err);
+    j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
+    return j->rc;
 }
 
 int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g, size_t threads, fw_rao_table **out,
@@ -542,13 +531,8 @@ int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g
             j->g.depth_m = &g->depth_m[id];
             j->g.n_depth = 1;
         }
-    strip_pool pool = {jobs, nj, 0, PTHREAD_MUTEX_INITIALIZER};
-    pthread_t th[64];
-    size_t nth = 0;
-    for (size_t i = 1; i < threads && i < 64 && i < nj; i++)
-        if (pthread_create(&th[nth], NULL, strip_worker, &pool) == 0) nth++;
-    strip_worker(&pool);
-    for (size_t i = 0; i < nth; i++) pthread_join(th[i], NULL);
+    /* the first failure stops the pool; the jobs before it all ran, so the lowest failing index is reported */
+    cli_pool_run(nj, threads, strip_job_run, NULL, jobs, NULL);
     int rc = FW_OK;
     for (size_t i = 0; i < nj && rc == FW_OK; i++)
         if (jobs[i].rc != FW_OK) { rc = jobs[i].rc; if (err) *err = jobs[i].err; }

@@ -1,6 +1,5 @@
 /* fairway simulate CASE.json / fairway optimize CASE.json — lifetime channel simulation (thesis Ch. 6). */
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -11,6 +10,7 @@
 #include "case/env_json.h"
 #include "fairway/simulate.h"
 #include "cli.h"
+#include "pool.h"
 #include "case/sim_case.h"
 
 #define PI 3.14159265358979323846
@@ -101,40 +101,48 @@ static void progress_end(const progress *p)
     if (p->on) fputs("\n", stderr);
 }
 
+/* The state of one thread of a pool run (cli/pool.h): its scenario cache, and the error of its job that
+ * failed (failed_job; the pool names the first failure, whose thread then takes no more jobs). */
+typedef struct sim_worker {
+    fw_sim_cache *cache;
+    fw_error err;
+    size_t failed_job;
+} sim_worker;
+
+/* The error of the failed job `failed` among the n workers. */
+static const fw_error *worker_error(const sim_worker *w, size_t n, size_t failed)
+{
+    for (size_t i = 0; i < n; i++)
+        if (w[i].err.code && w[i].failed_job == failed) return &w[i].err;
+    return &w[0].err;
+}
+
+/* The replications of one scenario (cli/pool.h jobs): replication k writes res[k]. */
 typedef struct sim_job {
     const fw_sim_scenario *sc;
     fw_sim_draw *const *draws; /* per replication, or NULL */
     uint64_t seed;
-    size_t nrep, next, done;
     fw_sim_result *res;
-    int rc;
-    fw_error err;
-    pthread_mutex_t mu;
+    sim_worker *w;             /* one per thread */
     const progress *pg;
 } sim_job;
 
-static void *worker(void *arg)
+static int replication_job(size_t k, size_t worker, void *ctx)
 {
-    sim_job *j = arg;
-    fw_sim_cache *cache = NULL;
-    fw_error err = {0};
-    int rc = fw_sim_cache_new(j->sc, &cache, &err);
-    for (;;) {
-        pthread_mutex_lock(&j->mu);
-        if (rc && !j->rc) { j->rc = rc; j->err = err; }
-        size_t k = j->next < j->nrep && !j->rc ? j->next++ : j->nrep;
-        pthread_mutex_unlock(&j->mu);
-        if (k >= j->nrep) break;
-        rc = j->draws ? fw_sim_run_draw(j->sc, cache, j->draws[k], &j->res[k], &err)
-                      : fw_sim_run(j->sc, cache, j->seed, (uint64_t)k, &j->res[k], &err);
-        pthread_mutex_lock(&j->mu);
-        if (rc && !j->rc) { j->rc = rc; j->err = err; }
-        j->done++;
-        if (j->pg) progress_show(j->pg, j->pg->base + j->done);
-        pthread_mutex_unlock(&j->mu);
-    }
-    fw_sim_cache_free(cache);
-    return NULL;
+    sim_job *j = ctx;
+    sim_worker *t = &j->w[worker];
+    int rc = t->cache ? FW_OK : fw_sim_cache_new(j->sc, &t->cache, &t->err);
+    if (rc == FW_OK)
+        rc = j->draws ? fw_sim_run_draw(j->sc, t->cache, j->draws[k], &j->res[k], &t->err)
+                      : fw_sim_run(j->sc, t->cache, j->seed, (uint64_t)k, &j->res[k], &t->err);
+    if (rc != FW_OK) t->failed_job = k;
+    return rc;
+}
+
+static void replication_tick(size_t done, void *ctx)
+{
+    const sim_job *j = ctx;
+    if (j->pg) progress_show(j->pg, j->pg->base + done);
 }
 
 typedef struct scen_result {
@@ -180,7 +188,7 @@ static void make_scenario(const sim_case *c, double bed, double speed, double sh
 }
 
 static int run_scenario(const sim_case *c, double bed, double speed, double ships, size_t nrep, uint64_t seed,
-                        fw_sim_draw *const *draws, int threads, const progress *pg, scen_result *out)
+                        fw_sim_draw *const *draws, size_t threads, const progress *pg, scen_result *out)
 {
     memset(out, 0, sizeof *out);
     out->bed = bed;
@@ -207,34 +215,23 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
     fw_sim_dredged_volume(&ex, &op, &out->dredged_m3, NULL);
     out->cost_dredging = out->dredged_m3 * c->c_dredge;
 
-    sim_job j;
-    memset(&j, 0, sizeof j);
-    j.sc = &sc;
-    j.seed = seed;
-    j.draws = draws;
-    j.nrep = nrep;
-    j.res = calloc(nrep, sizeof *j.res);
-    j.pg = pg;
+    size_t nt = cli_pool_threads(nrep, threads);
+    sim_job j = {&sc, draws, seed, calloc(nrep, sizeof *j.res), calloc(nt, sizeof *j.w), pg};
     out->running_wait = calloc(nrep, sizeof *out->running_wait);
     double *x = calloc(nrep * N_OUT, sizeof *x);
-    if (!j.res || !x || !out->running_wait) {
+    if (!j.res || !j.w || !x || !out->running_wait) {
         free(j.res);
+        free(j.w);
         free(x);
         cli_error("out of memory");
         return EXIT_COMPUTE;
     }
-    pthread_mutex_init(&j.mu, NULL);
-    if (threads < 1) threads = 1;
-    pthread_t th[64];
-    int nth = 0;
-    for (int i = 1; i < threads && i < 64; i++)
-        if (pthread_create(&th[nth], NULL, worker, &j) == 0) nth++;
-    worker(&j);
-    for (int i = 0; i < nth; i++) pthread_join(th[i], NULL);
-    pthread_mutex_destroy(&j.mu);
+    size_t failed = 0;
+    int prc = cli_pool_run(nrep, nt, replication_job, replication_tick, &j, &failed);
     int rc = 0;
-    if (j.rc) {
-        cli_error("%s: simulation failed: %s%s%s", c->file, j.err.field, j.err.field[0] ? ": " : "", j.err.message);
+    if (prc) {
+        const fw_error *e = worker_error(j.w, nt, failed);
+        cli_error("%s: simulation failed: %s%s%s", c->file, e->field, e->field[0] ? ": " : "", e->message);
         rc = EXIT_COMPUTE;
     } else {
         double per_year = 360.0 / c->days, run = 0.0;
@@ -256,6 +253,8 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
         if (c->life >= 1.0) fw_present_value_constant(annual, c->rate, 1, (unsigned)c->life, &pv, NULL);
         out->npv = -(out->cost_dredging + pv);
     }
+    for (size_t i = 0; i < nt; i++) fw_sim_cache_free(j.w[i].cache);
+    free(j.w);
     free(j.res);
     free(x);
     return rc;
@@ -265,95 +264,69 @@ static int run_scenario(const sim_case *c, double bed, double speed, double ship
 
 /* Scenario k of the grid (speed outer, then ships, then bed level). */
 static int run_grid_point(const sim_case *c, size_t k, size_t nrep, uint64_t seed, fw_sim_draw *const *draws,
-                          int threads, const progress *pg, scen_result *out)
+                          size_t threads, const progress *pg, scen_result *out)
 {
     size_t ib = k % c->n_bed, in = (k / c->n_bed) % c->n_ships, iv = k / (c->n_bed * c->n_ships);
     return run_scenario(c, c->g_bed[ib], c->g_speed[iv], c->g_ships[in], nrep, seed, draws, threads, pg, out);
 }
 
+/* The draws of the replications (cli/pool.h jobs): replication k writes d[k]. */
 typedef struct draw_job {
     const fw_sim_scenario *sc;
     uint64_t seed;
-    size_t nrep, next;
     fw_sim_draw **d;
-    int rc;
-    fw_error err;
-    pthread_mutex_t mu;
+    sim_worker *w;
 } draw_job;
 
-static void *draw_worker(void *arg)
+static int draw_job_run(size_t k, size_t worker, void *ctx)
 {
-    draw_job *j = arg;
-    for (;;) {
-        pthread_mutex_lock(&j->mu);
-        size_t k = j->next < j->nrep && !j->rc ? j->next++ : j->nrep;
-        pthread_mutex_unlock(&j->mu);
-        if (k >= j->nrep) break;
-        fw_error err = {0};
-        int rc = fw_sim_draw_new(j->sc, j->seed, (uint64_t)k, &j->d[k], &err);
-        if (rc) {
-            pthread_mutex_lock(&j->mu);
-            if (!j->rc) { j->rc = rc; j->err = err; }
-            pthread_mutex_unlock(&j->mu);
-        }
-    }
-    return NULL;
+    draw_job *j = ctx;
+    sim_worker *t = &j->w[worker];
+    int rc = fw_sim_draw_new(j->sc, j->seed, (uint64_t)k, &j->d[k], &t->err);
+    if (rc != FW_OK) t->failed_job = k;
+    return rc;
 }
 
 /* Draws of replications 0..nrep-1 (scenario-independent; made from the first grid point). */
-static int make_draws(const sim_case *c, size_t nrep, uint64_t seed, int threads, fw_sim_draw **d)
+static int make_draws(const sim_case *c, size_t nrep, uint64_t seed, size_t threads, fw_sim_draw **d)
 {
     fw_channel_segment opt[SIM_MAX_SEG];
     fw_sim_scenario sc;
     make_scenario(c, c->g_bed[0], c->g_speed[0], c->g_ships[0], opt, &sc);
-    draw_job j;
-    memset(&j, 0, sizeof j);
-    j.sc = &sc;
-    j.seed = seed;
-    j.nrep = nrep;
-    j.d = d;
-    pthread_mutex_init(&j.mu, NULL);
-    pthread_t th[64];
-    int nth = 0;
-    for (int i = 1; i < threads && i < 64 && (size_t)i < nrep; i++)
-        if (pthread_create(&th[nth], NULL, draw_worker, &j) == 0) nth++;
-    draw_worker(&j);
-    for (int i = 0; i < nth; i++) pthread_join(th[i], NULL);
-    pthread_mutex_destroy(&j.mu);
-    if (j.rc) {
-        cli_error("%s: simulation failed: %s%s%s", c->file, j.err.field, j.err.field[0] ? ": " : "", j.err.message);
-        return EXIT_COMPUTE;
+    size_t nt = cli_pool_threads(nrep, threads), failed = 0;
+    draw_job j = {&sc, seed, d, calloc(nt, sizeof *j.w)};
+    if (!j.w) { cli_error("out of memory"); return EXIT_COMPUTE; }
+    int rc = 0;
+    if (cli_pool_run(nrep, nt, draw_job_run, NULL, &j, &failed)) {
+        const fw_error *e = worker_error(j.w, nt, failed);
+        cli_error("%s: simulation failed: %s%s%s", c->file, e->field, e->field[0] ? ": " : "", e->message);
+        rc = EXIT_COMPUTE;
     }
-    return 0;
+    free(j.w);
+    return rc;
 }
 
+/* The scenarios of the grid in parallel (cli/pool.h jobs): scenario k writes r[k]; each runs its
+ * replications on one thread. */
 typedef struct grid_job {
     const sim_case *c;
-    size_t nrep, ns, next, done;
+    size_t nrep;
     uint64_t seed;
     fw_sim_draw *const *draws;
     scen_result *r;
     const progress *pg;
-    int rc;
-    pthread_mutex_t mu;
 } grid_job;
 
-static void *grid_worker(void *arg)
+static int grid_job_run(size_t k, size_t worker, void *ctx)
 {
-    grid_job *g = arg;
-    for (;;) {
-        pthread_mutex_lock(&g->mu);
-        size_t k = g->next < g->ns && !g->rc ? g->next++ : g->ns;
-        pthread_mutex_unlock(&g->mu);
-        if (k >= g->ns) break;
-        int rc = run_grid_point(g->c, k, g->nrep, g->seed, g->draws, 1, NULL, &g->r[k]);
-        pthread_mutex_lock(&g->mu);
-        if (rc && !g->rc) g->rc = rc;
-        g->done++;
-        progress_show(g->pg, g->done);
-        pthread_mutex_unlock(&g->mu);
-    }
-    return NULL;
+    const grid_job *g = ctx;
+    (void)worker;
+    return run_grid_point(g->c, k, g->nrep, g->seed, g->draws, 1, NULL, &g->r[k]);
+}
+
+static void grid_tick(size_t done, void *ctx)
+{
+    progress_show(((const grid_job *)ctx)->pg, done);
 }
 
 static int validate_and_warn(const sim_case *c)
@@ -431,7 +404,8 @@ typedef struct opts {
     const char *in, *out, *csv;
     size_t nrep;
     double seed;
-    int have_nrep, have_seed, threads, quiet;
+    int have_nrep, have_seed, quiet;
+    size_t threads;
 } opts;
 
 static int parse_opts(const char *cmd, int argc, char **argv, opts *o, int allow_csv)
@@ -460,7 +434,7 @@ static int parse_opts(const char *cmd, int argc, char **argv, opts *o, int allow
                 if (cli_parse_size(a, v, &n)) return EXIT_USAGE;
                 if (!strcmp(a, "--threads")) {
                     if (n < 1 || n > 64) { cli_error("--threads: expected 1..64"); return EXIT_USAGE; }
-                    o->threads = (int)n;
+                    o->threads = n;
                 } else {
                     if (n < 1 || n > 100000) { cli_error("--replications: expected 1..100000"); return EXIT_USAGE; }
                     o->nrep = n;
@@ -572,7 +546,7 @@ int cmd_simulate(int argc, char **argv)
     if (rc) return rc < 0 ? EXIT_OK : rc;
     sim_case *c = NULL;
     if ((rc = sim_case_load(op.in, &c))) return rc;
-    if (c->rao.is_strip && (rc = sim_case_strip_table(c, (size_t)op.threads))) { sim_case_free(c); return rc; }
+    if (c->rao.is_strip && (rc = sim_case_strip_table(c, op.threads))) { sim_case_free(c); return rc; }
     size_t nrep = op.have_nrep ? op.nrep : c->replications;
     double seed = op.have_seed ? op.seed : (double)c->seed;
     scen_result r;
@@ -608,7 +582,7 @@ int cmd_optimize(int argc, char **argv)
     if (rc) return rc < 0 ? EXIT_OK : rc;
     sim_case *c = NULL;
     if ((rc = sim_case_load(op.in, &c))) return rc;
-    if (c->rao.is_strip && (rc = sim_case_strip_table(c, (size_t)op.threads))) { sim_case_free(c); return rc; }
+    if (c->rao.is_strip && (rc = sim_case_strip_table(c, op.threads))) { sim_case_free(c); return rc; }
     if (!c->n_bed) { c->g_bed[0] = c->bed_level_m; c->n_bed = 1; }
     if (!c->n_speed) { c->g_speed[0] = c->speed_kn; c->n_speed = 1; }
     if (!c->n_ships) { c->g_ships[0] = c->ships_per_year; c->n_ships = 1; }
@@ -627,26 +601,10 @@ int cmd_optimize(int argc, char **argv)
     if (!rc) {
         if (op.threads > 1 && ns > 1) {
             /* parallel over scenarios: each has one cache, built once */
-            grid_job g;
-            memset(&g, 0, sizeof g);
-            g.c = c;
-            g.nrep = nrep;
-            g.seed = (uint64_t)seed;
-            g.draws = draws;
-            g.ns = ns;
-            g.r = r;
             progress_start(&pg, progress_on, "optimize", "scenarios", ns);
-            g.pg = &pg;
-            pthread_mutex_init(&g.mu, NULL);
-            pthread_t th[64];
-            int nth = 0;
-            for (int i = 1; i < op.threads && i < 64 && (size_t)i < ns; i++)
-                if (pthread_create(&th[nth], NULL, grid_worker, &g) == 0) nth++;
-            grid_worker(&g);
-            for (int i = 0; i < nth; i++) pthread_join(th[i], NULL);
-            pthread_mutex_destroy(&g.mu);
+            grid_job g = {c, nrep, (uint64_t)seed, draws, r, &pg};
+            rc = cli_pool_run(ns, op.threads, grid_job_run, grid_tick, &g, NULL);
             progress_end(&pg);
-            rc = g.rc;
         } else {
             progress_start(&pg, progress_on, "optimize", NULL, ns * nrep);
             pg.nscen = ns;
