@@ -1,0 +1,128 @@
+/* fairway simulate and fairway optimize as functions (result/simulate.h): read the case, run the
+ * scenario or the grid (result/sim_engine.c), build the JSON (result/sim_json.c). */
+#include "result/simulate.h"
+#include "result/sim_engine.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* The case of file, with its strip table when its source is strip. */
+static int load(const char *file, size_t threads, sim_case **c)
+{
+    int rc = sim_case_load(file, c);
+    if (!rc && (*c)->rao.is_strip && (rc = sim_case_strip_table(*c, threads))) {
+        sim_case_free(*c);
+        *c = NULL;
+    }
+    return rc;
+}
+
+static size_t threads_of(const result_sim_opts *o) { return o->threads ? o->threads : 1; }
+
+static uint64_t seed_of(const sim_case *c, const result_sim_extra *x)
+{
+    return x && x->have_seed ? x->seed : c->seed;
+}
+
+/* The root object or NULL with "out of memory" printed. */
+static cJSON *new_root(void)
+{
+    cJSON *root = cJSON_CreateObject();
+    if (!root) cli_error("out of memory");
+    return root;
+}
+
+static cJSON *simulate_json(const sim_case *c, const scen_result *r, size_t nrep, uint64_t seed)
+{
+    cJSON *root = new_root();
+    if (!root) return NULL;
+    sim_inputs_json(root, c, nrep, seed);
+    cJSON *arr = cJSON_AddArrayToObject(root, "scenarios");
+    cJSON *o = cJSON_CreateObject();
+    sim_scen_json(o, r);
+    cJSON_AddItemToArray(arr, o);
+    cli_add_array(root, "running_mean_waiting_h", r->running_wait, nrep);
+    if (sim_gencheck_json(root, c, seed, c->ships_per_year)) { cJSON_Delete(root); return NULL; }
+    return root;
+}
+
+int result_simulate_ex(const char *case_file, const result_sim_opts *o, const result_sim_extra *x, cJSON **out)
+{
+    *out = NULL;
+    sim_case *c = NULL;
+    size_t threads = threads_of(o);
+    int rc = load(case_file, threads, &c);
+    if (rc) return rc;
+    size_t nrep = o->replications ? o->replications : c->replications;
+    uint64_t seed = seed_of(c, x);
+    scen_result r;
+    memset(&r, 0, sizeof r);
+    c->n_bed = c->n_speed = c->n_ships = 0; /* simulate: the case's own scenario */
+    if (!(rc = sim_validate_and_warn(c))) {
+        progress pg;
+        progress_start(&pg, !o->quiet && isatty(2), "simulate", "replications", nrep);
+        rc = sim_run_scenario(c, c->bed_level_m, c->speed_kn, c->ships_per_year, nrep, seed, NULL, threads, &pg, &r);
+        progress_end(&pg);
+    }
+    if (!rc && !(*out = simulate_json(c, &r, nrep, seed))) rc = EXIT_COMPUTE;
+    free(r.running_wait);
+    sim_case_free(c);
+    return rc;
+}
+
+static cJSON *optimize_json(const sim_case *c, const scen_result *r, size_t ns, size_t nrep, uint64_t seed)
+{
+    cJSON *root = new_root();
+    if (!root) return NULL;
+    sim_inputs_json(root, c, nrep, seed);
+    cJSON *arr = cJSON_AddArrayToObject(root, "scenarios");
+    for (size_t i = 0; i < ns; i++) {
+        cJSON *o = cJSON_CreateObject();
+        sim_scen_json(o, &r[i]);
+        cJSON_AddItemToArray(arr, o);
+    }
+    sim_optimum_json(root, c, r);
+    /* the generation checks as fairway simulate prints them (inter-departure times at the case's ships_per_year) */
+    if (sim_gencheck_json(root, c, seed, c->ships_per_year)) { cJSON_Delete(root); return NULL; }
+    return root;
+}
+
+int result_optimize_ex(const char *case_file, const result_sim_opts *o, const result_sim_extra *x, cJSON **out)
+{
+    *out = NULL;
+    sim_case *c = NULL;
+    size_t threads = threads_of(o);
+    int rc = load(case_file, threads, &c);
+    if (rc) return rc;
+    if (!c->n_bed) { c->g_bed[0] = c->bed_level_m; c->n_bed = 1; }
+    if (!c->n_speed) { c->g_speed[0] = c->speed_kn; c->n_speed = 1; }
+    if (!c->n_ships) { c->g_ships[0] = c->ships_per_year; c->n_ships = 1; }
+    size_t nrep = o->replications ? o->replications : c->replications;
+    uint64_t seed = seed_of(c, x);
+    size_t ns = c->n_bed * c->n_speed * c->n_ships;
+    if ((rc = sim_validate_and_warn(c))) { sim_case_free(c); return rc; }
+    scen_result *r = calloc(ns, sizeof *r);
+    if (!r) { cli_error("out of memory"); sim_case_free(c); return EXIT_COMPUTE; }
+    rc = sim_run_grid(c, nrep, seed, threads, o->quiet, r);
+    if (!rc && !(*out = optimize_json(c, r, ns, nrep, seed))) rc = EXIT_COMPUTE;
+    if (!rc && x && x->csv && !(*x->csv = sim_csv(r, ns))) {
+        cli_error("out of memory");
+        rc = EXIT_COMPUTE;
+    }
+    if (rc) { cJSON_Delete(*out); *out = NULL; }
+    for (size_t i = 0; i < ns; i++) free(r[i].running_wait);
+    free(r);
+    sim_case_free(c);
+    return rc;
+}
+
+int result_simulate(const char *case_file, const result_sim_opts *o, cJSON **out)
+{
+    return result_simulate_ex(case_file, o, NULL, out);
+}
+
+int result_optimize(const char *case_file, const result_sim_opts *o, cJSON **out)
+{
+    return result_optimize_ex(case_file, o, NULL, out);
+}
