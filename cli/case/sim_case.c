@@ -65,14 +65,16 @@ static int load_level_series(const char *file, const char *name, sim_case *c)
 }
 
 /* calibration.targets of a tide file or object (Table 6.1), if given: shown beside the generated statistics. */
-static void load_tide_targets(const char *file, const cJSON *tn, sim_case *c)
+static int load_tide_targets(const char *file, const cJSON *tn, sim_case *c)
 {
     cJSON *owned = NULL;
     const cJSON *o = tn;
     if (cJSON_IsString(tn)) {
         char *path = env_path_join(file, tn->valuestring);
-        owned = path ? cli_load_json(path) : NULL;
+        if (!path) { cli_error("out of memory"); return EXIT_COMPUTE; }
+        owned = cli_load_json(path); /* read once already (env_load_tide): fails only for want of memory */
         free(path);
+        if (!owned) return EXIT_COMPUTE;
         o = owned;
     }
     const cJSON *cal = o ? cJSON_GetObjectItemCaseSensitive(o, "calibration") : NULL;
@@ -87,6 +89,7 @@ static void load_tide_targets(const char *file, const cJSON *tn, sim_case *c)
         c->have_targets = 1;
     }
     cJSON_Delete(owned);
+    return 0;
 }
 
 static int bed_ok(const char *f, const char *path, double b)
@@ -180,7 +183,7 @@ static int parse_tide_waves(const char *file, const cJSON *root, sim_case *c)
         if ((rc = load_level_series(file, series, c))) return rc;
     } else {
         if ((rc = env_load_tide(file, tn, "tide", &c->tide))) return rc;
-        load_tide_targets(file, tn, c);
+        if ((rc = load_tide_targets(file, tn, c))) return rc;
     }
     const cJSON *wn = cJSON_GetObjectItemCaseSensitive(root, "waves");
     if (wn && !cJSON_IsNull(wn)) {

@@ -125,7 +125,7 @@ int transit_case_parse_rao(const char *file, const cJSON *root, transit_case *c)
         for (const cJSON *f = files->child; f && !rc; f = f->next, i++) {
             if (!cJSON_IsString(f)) { cli_error("%s: rao.files[%zu]: expected a file name", file, i); rc = EXIT_USAGE; break; }
             char *p = env_path_join(file, f->valuestring);
-            if (!p) { rc = EXIT_COMPUTE; break; }
+            if (!p) { cli_error("out of memory"); rc = EXIT_COMPUTE; break; }
             char where[32];
             snprintf(where, sizeof where, "rao.files[%zu]", i);
             rc = load_table(file, where, p, "pdstrip", &t[i]);
