@@ -10,8 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-
 void transit_case_warn(transit_case *c, const char *fmt, ...)
 {
     if (c->nwarn >= TC_WARN_MAX) return;
@@ -241,9 +239,9 @@ static int strip_nodes(const char *file, const cJSON *root, transit_case *c)
     }
     c->strip_n_depth = cli_sort_uniq(c->strip_depth, nd);
     size_t nh = 0;
-    c->strip_heading[nh++] = c->heading_deg * PI / 180.0;
+    c->strip_heading[nh++] = c->heading_deg * FW_PI / 180.0;
     for (const cJSON *h = ph ? ph->child : NULL; h; h = h->next)
-        if (cJSON_IsNumber(h) && h->valuedouble >= 0.0 && h->valuedouble <= 180.0) c->strip_heading[nh++] = h->valuedouble * PI / 180.0;
+        if (cJSON_IsNumber(h) && h->valuedouble >= 0.0 && h->valuedouble <= 180.0) c->strip_heading[nh++] = h->valuedouble * FW_PI / 180.0;
     c->strip_n_heading = cli_sort_uniq(c->strip_heading, nh);
     (void)file;
     return 0;
@@ -434,7 +432,7 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
     if (rc) { transit_case_free(c); return rc; }
     c->file = file;
     c->tc.speed_m_s = speed_kn * FW_KNOT_M_S;
-    c->tc.heading_rad = c->heading_deg * PI / 180.0;
+    c->tc.heading_rad = c->heading_deg * FW_PI / 180.0;
     c->tc.duration_s = have_dur ? dur : 0.0;
     if (!(c->tc.speed_m_s > 0.0) && !have_dur) {
         cli_error("%s: transit.duration_s: needed when transit.speed_kn is 0", file);

@@ -9,7 +9,6 @@
 #include "chart/chart.h"
 #include "case/transit_case.h"
 
-#define PI 3.14159265358979323846
 #define LIST_MAX 64
 
 int cmd_rao(int argc, char **argv);
@@ -145,15 +144,15 @@ static cJSON *json_table(const transit_case *c, const fw_rao_table *t, const int
                 if (isinf(t->depth_m[id])) cJSON_AddStringToObject(p, "depth_m", "deep");
                 else cJSON_AddNumberToObject(p, "depth_m", t->depth_m[id]);
                 cJSON_AddNumberToObject(p, "speed_kn", t->speed_m_s[is] / FW_KNOT_M_S);
-                cJSON_AddNumberToObject(p, "heading_deg", t->heading_rad[ih] * 180.0 / PI);
+                cJSON_AddNumberToObject(p, "heading_deg", t->heading_rad[ih] * 180.0 / FW_PI);
                 size_t i0 = fw_rao_table_index(t, id, is, ih, 0);
                 cJSON *rg = flags ? cJSON_CreateArray() : NULL;
                 for (size_t w = 0; w < nw; w++) {
                     fw_complex h = t->heave[i0 + w], q = t->pitch[i0 + w];
                     ha[w] = hypot(h.re, h.im);
-                    hp[w] = atan2(h.im, h.re) * 180.0 / PI;
+                    hp[w] = atan2(h.im, h.re) * 180.0 / FW_PI;
                     pa[w] = hypot(q.re, q.im);
-                    pp[w] = atan2(q.im, q.re) * 180.0 / PI;
+                    pp[w] = atan2(q.im, q.re) * 180.0 / FW_PI;
                     if (rg) cJSON_AddItemToArray(rg, cJSON_CreateBool(flags[i0 + w] & FW_STRIP_REGULARISED));
                 }
                 cli_add_array(p, "omega_rad_s", t->omega_rad_s, nw);
@@ -192,10 +191,10 @@ static int write_chart(const char *path, const transit_case *c, const fw_rao_tab
             for (int q = 0; q < 2 && !bad; q++) {
                 for (size_t w = 0; w < nw; w++) {
                     fw_complex v = q ? t->pitch[i0 + w] : t->heave[i0 + w];
-                    y[w] = hypot(v.re, v.im) * (q ? 180.0 / PI : 1.0);
+                    y[w] = hypot(v.re, v.im) * (q ? 180.0 / FW_PI : 1.0);
                 }
                 snprintf(lab, sizeof lab, "%s %.0f kn %.0f\xC2\xB0", q ? "|pitch|" : "|heave|", t->speed_m_s[is] / FW_KNOT_M_S,
-                         t->heading_rad[ih] * 180.0 / PI);
+                         t->heading_rad[ih] * 180.0 / FW_PI);
                 int sid = chart_add_line(ch, lab, t->omega_rad_s, y, nw);
                 bad = sid < 0 || chart_series_style(ch, sid, k, q, 1.5) < 0;
             }
@@ -248,7 +247,7 @@ int cmd_rao(int argc, char **argv)
     double sp[LIST_MAX], hd[LIST_MAX], dp[LIST_MAX];
     size_t ns = 0, nh = 0, nd = 0;
     if (l_sp && parse_list("--speeds-kn", l_sp, 0.0, 30.0, FW_KNOT_M_S, 0, sp, &ns)) return EXIT_USAGE;
-    if (l_hd && parse_list("--headings-deg", l_hd, 0.0, 180.0, PI / 180.0, 0, hd, &nh)) return EXIT_USAGE;
+    if (l_hd && parse_list("--headings-deg", l_hd, 0.0, 180.0, FW_PI / 180.0, 0, hd, &nh)) return EXIT_USAGE;
     if (l_dp && parse_list("--depth-m", l_dp, 1e-3, 1e6, 1.0, 1, dp, &nd)) return EXIT_USAGE;
 
     transit_case c;

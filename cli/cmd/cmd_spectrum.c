@@ -58,7 +58,7 @@ int cmd_spectrum(int argc, char **argv)
     fw_moments m;
     int rc = case_load_spectrum(in, &spec, &grid, &s, &m);
     if (rc) return rc;
-    double tp = 2.0 * 3.14159265358979323846 / spec.wp;
+    double tp = 2.0 * FW_PI / spec.wp;
     double m0x = fw_spectrum_moment_exact(&spec, 0), m2x = fw_spectrum_moment_exact(&spec, 2);
     double miss0 = 1.0 - m.m0 / m0x, miss2 = 1.0 - m.m2 / m2x;
     char w0[160] = "", w2[160] = "";

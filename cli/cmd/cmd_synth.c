@@ -81,9 +81,9 @@ int cmd_synth(int argc, char **argv)
     int rc = case_parse_sea(in, root, &spec, NULL);
     cJSON_Delete(root);
     if (rc) return rc;
-    if (spec.wp * dt > 3.14159265358979323846 * 0.5) {
+    if (spec.wp * dt > FW_PI * 0.5) {
         cli_error("--dt: %g s is too coarse for this sea state (peak frequency %.3g rad/s needs dt < %.3g s)",
-                  dt, spec.wp, 0.5 * 3.14159265358979323846 / spec.wp);
+                  dt, spec.wp, 0.5 * FW_PI / spec.wp);
         return EXIT_USAGE;
     }
 
