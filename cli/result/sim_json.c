@@ -5,34 +5,32 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The mean of output q as `key` and its 95% interval half-width as `key_ci` */
+static void add_stat(cJSON *o, const char *key, const char *key_ci, const scen_result *r, enum sim_output q)
+{
+    cJSON_AddNumberToObject(o, key, r->st[q].mean);
+    cJSON_AddNumberToObject(o, key_ci, r->st[q].ci95);
+}
+
 void sim_scen_json(cJSON *o, const scen_result *r)
 {
     cJSON_AddNumberToObject(o, "bed_level_m", r->bed);
     cJSON_AddNumberToObject(o, "speed_kn", r->speed);
     cJSON_AddNumberToObject(o, "ships_per_year", r->ships);
-    cJSON_AddNumberToObject(o, "waiting_h_mean", r->st[SIM_OUT_WAITING_H].mean);
-    cJSON_AddNumberToObject(o, "waiting_h_ci95", r->st[SIM_OUT_WAITING_H].ci95);
-    cJSON_AddNumberToObject(o, "waiting_h_per_ship_mean", r->st[SIM_OUT_WAITING_H_PER_SHIP].mean);
-    cJSON_AddNumberToObject(o, "waiting_h_per_ship_ci95", r->st[SIM_OUT_WAITING_H_PER_SHIP].ci95);
-    cJSON_AddNumberToObject(o, "departures_mean", r->st[SIM_OUT_DEPARTURES].mean);
-    cJSON_AddNumberToObject(o, "departures_ci95", r->st[SIM_OUT_DEPARTURES].ci95);
-    cJSON_AddNumberToObject(o, "topups_per_year", r->st[SIM_OUT_TOPUPS_PER_YEAR].mean);
-    cJSON_AddNumberToObject(o, "topups_per_year_ci95", r->st[SIM_OUT_TOPUPS_PER_YEAR].ci95);
-    cJSON_AddNumberToObject(o, "topup_tonnes", r->st[SIM_OUT_TOPUP_TONNES].mean);
-    cJSON_AddNumberToObject(o, "topup_tonnes_ci95", r->st[SIM_OUT_TOPUP_TONNES].ci95);
-    cJSON_AddNumberToObject(o, "cost_waiting_usd", r->st[SIM_OUT_COST_WAITING].mean);
-    cJSON_AddNumberToObject(o, "cost_waiting_usd_ci95", r->st[SIM_OUT_COST_WAITING].ci95);
-    cJSON_AddNumberToObject(o, "cost_topup_usd", r->st[SIM_OUT_COST_TOPUP].mean);
-    cJSON_AddNumberToObject(o, "cost_topup_usd_ci95", r->st[SIM_OUT_COST_TOPUP].ci95);
+    add_stat(o, "waiting_h_mean", "waiting_h_ci95", r, SIM_OUT_WAITING_H);
+    add_stat(o, "waiting_h_per_ship_mean", "waiting_h_per_ship_ci95", r, SIM_OUT_WAITING_H_PER_SHIP);
+    add_stat(o, "departures_mean", "departures_ci95", r, SIM_OUT_DEPARTURES);
+    add_stat(o, "topups_per_year", "topups_per_year_ci95", r, SIM_OUT_TOPUPS_PER_YEAR);
+    add_stat(o, "topup_tonnes", "topup_tonnes_ci95", r, SIM_OUT_TOPUP_TONNES);
+    add_stat(o, "cost_waiting_usd", "cost_waiting_usd_ci95", r, SIM_OUT_COST_WAITING);
+    add_stat(o, "cost_topup_usd", "cost_topup_usd_ci95", r, SIM_OUT_COST_TOPUP);
     cJSON_AddNumberToObject(o, "dredged_volume_m3", r->dredged_m3);
     cJSON_AddNumberToObject(o, "cost_dredging_usd", r->cost_dredging);
     cJSON_AddNumberToObject(o, "cost_total_usd", r->cost_total);
     cJSON_AddNumberToObject(o, "cost_total_usd_ci95", r->cost_total_ci95);
     cJSON_AddNumberToObject(o, "npv_usd", r->npv);
-    cJSON_AddNumberToObject(o, "expected_touches", r->st[SIM_OUT_EXPECTED_TOUCHES].mean);
-    cJSON_AddNumberToObject(o, "expected_touches_ci95", r->st[SIM_OUT_EXPECTED_TOUCHES].ci95);
-    cJSON_AddNumberToObject(o, "utilisation", r->st[SIM_OUT_UTILISATION].mean);
-    cJSON_AddNumberToObject(o, "utilisation_ci95", r->st[SIM_OUT_UTILISATION].ci95);
+    add_stat(o, "expected_touches", "expected_touches_ci95", r, SIM_OUT_EXPECTED_TOUCHES);
+    add_stat(o, "utilisation", "utilisation_ci95", r, SIM_OUT_UTILISATION);
     cJSON_AddNumberToObject(o, "transit_h", r->transit_h);
 }
 

@@ -18,11 +18,21 @@ static int load(const char *file, size_t threads, sim_case **c)
     return rc;
 }
 
-static size_t threads_of(const result_sim_opts *o) { return o->threads ? o->threads : 1; }
+/* A loaded case and the run's settings: threads, replications, seed (the options', else the case's). */
+typedef struct sim_run {
+    sim_case *c;
+    size_t threads, nrep;
+    uint64_t seed;
+} sim_run;
 
-static uint64_t seed_of(const sim_case *c, const result_sim_extra *x)
+static int begin(const char *file, const result_sim_opts *o, const result_sim_extra *x, sim_run *run)
 {
-    return x && x->have_seed ? x->seed : c->seed;
+    run->threads = o->threads ? o->threads : 1;
+    int rc = load(file, run->threads, &run->c);
+    if (rc) return rc;
+    run->nrep = o->replications ? o->replications : run->c->replications;
+    run->seed = x && x->have_seed ? x->seed : run->c->seed;
+    return 0;
 }
 
 /* The root object or NULL with "out of memory" printed. */
@@ -50,12 +60,12 @@ static cJSON *simulate_json(const sim_case *c, const scen_result *r, size_t nrep
 int result_simulate_ex(const char *case_file, const result_sim_opts *o, const result_sim_extra *x, cJSON **out)
 {
     *out = NULL;
-    sim_case *c = NULL;
-    size_t threads = threads_of(o);
-    int rc = load(case_file, threads, &c);
+    sim_run run;
+    int rc = begin(case_file, o, x, &run);
     if (rc) return rc;
-    size_t nrep = o->replications ? o->replications : c->replications;
-    uint64_t seed = seed_of(c, x);
+    sim_case *c = run.c;
+    size_t threads = run.threads, nrep = run.nrep;
+    uint64_t seed = run.seed;
     scen_result r;
     memset(&r, 0, sizeof r);
     c->n_bed = c->n_speed = c->n_ships = 0; /* simulate: the case's own scenario */
@@ -91,15 +101,15 @@ static cJSON *optimize_json(const sim_case *c, const scen_result *r, size_t ns, 
 int result_optimize_ex(const char *case_file, const result_sim_opts *o, const result_sim_extra *x, cJSON **out)
 {
     *out = NULL;
-    sim_case *c = NULL;
-    size_t threads = threads_of(o);
-    int rc = load(case_file, threads, &c);
+    sim_run run;
+    int rc = begin(case_file, o, x, &run);
     if (rc) return rc;
+    sim_case *c = run.c;
+    size_t threads = run.threads, nrep = run.nrep;
+    uint64_t seed = run.seed;
     if (!c->n_bed) { c->g_bed[0] = c->bed_level_m; c->n_bed = 1; }
     if (!c->n_speed) { c->g_speed[0] = c->speed_kn; c->n_speed = 1; }
     if (!c->n_ships) { c->g_ships[0] = c->ships_per_year; c->n_ships = 1; }
-    size_t nrep = o->replications ? o->replications : c->replications;
-    uint64_t seed = seed_of(c, x);
     size_t ns = c->n_bed * c->n_speed * c->n_ships;
     if ((rc = sim_validate_and_warn(c))) { sim_case_free(c); return rc; }
     scen_result *r = calloc(ns, sizeof *r);
