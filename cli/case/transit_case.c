@@ -3,14 +3,12 @@
 #include "case/env_json.h"
 
 #include "case/hull_case.h"
+#include "pool.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define PI 3.14159265358979323846
 
 void transit_case_warn(transit_case *c, const char *fmt, ...)
 {
@@ -43,92 +41,16 @@ void transit_case_free(transit_case *c)
     memset(c, 0, sizeof *c);
 }
 
-static int positive(const char *file, const cJSON *o, const char *where, const char *key, int required,
-                    double *v, int *present)
-{
-    int got = 0;
-    int rc = cli_get_number(file, o, where, key, required, v, &got);
-    if (present) *present = got;
-    if (rc || !got) return rc;
-    if (!(*v > 0.0)) {
-        cli_error("%s: %s%s%s: must be > 0, got %g", file, where, *where ? "." : "", key, *v);
-        return EXIT_USAGE;
-    }
-    return 0;
-}
-
-static int parse_ship(const char *file, const cJSON *root, fw_ship *s)
-{
-    const cJSON *o = NULL;
-    int rc = cli_get_object(file, root, "", "ship", 1, &o);
-    if (rc) return rc;
-    static const char *const keys[] = {"name", "lpp_m", "beam_m", "draft_m", "block_coefficient",
-                                       "waterplane_coefficient", "midship_coefficient", "critical_point_x_m",
-                                       "dwt_t", NULL};
-    if ((rc = cli_check_keys(file, o, "ship", keys))) return rc;
-    fw_ship_init(s);
-    if ((rc = positive(file, o, "ship", "lpp_m", 1, &s->lpp_m, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "beam_m", 1, &s->beam_m, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "draft_m", 1, &s->draft_m, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "block_coefficient", 1, &s->block_coefficient, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "waterplane_coefficient", 0, &s->waterplane_coefficient, NULL))) return rc;
-    if ((rc = positive(file, o, "ship", "midship_coefficient", 0, &s->midship_coefficient, NULL))) return rc;
-    int got = 0;
-    double x = 0.0;
-    if ((rc = cli_get_number(file, o, "ship", "critical_point_x_m", 0, &x, &got))) return rc;
-    if (got) s->critical_point_x_m = x;
-    fw_error err = {0};
-    if (fw_ship_validate(s, &err) != FW_OK) return cli_core_error(file, "ship", &err);
-    return 0;
-}
-
 static int parse_channel(const char *file, const cJSON *root, transit_case *c)
 {
-    const cJSON *o = NULL;
-    int rc = cli_get_object(file, root, "", "channel", 1, &o);
+    case_channel ch;
+    int rc = case_parse_channel(file, root, &ch);
     if (rc) return rc;
-    static const char *const keys[] = {"name", "segments", NULL};
-    if ((rc = cli_check_keys(file, o, "channel", keys))) return rc;
-    const cJSON *arr = cJSON_GetObjectItemCaseSensitive(o, "segments");
-    if (!arr) { cli_error("%s: channel.segments: missing (expected an array of segments)", file); return EXIT_USAGE; }
-    if (!cJSON_IsArray(arr) || cJSON_GetArraySize(arr) < 1 || cJSON_GetArraySize(arr) > 1000) {
-        cli_error("%s: channel.segments: expected an array of 1..1000 segment objects", file);
-        return EXIT_USAGE;
-    }
-    size_t n = (size_t)cJSON_GetArraySize(arr);
-    c->segs = calloc(n, sizeof *c->segs);
-    c->seg_names = calloc(n, sizeof *c->seg_names);
-    if (!c->segs || !c->seg_names) { cli_error("out of memory"); return EXIT_COMPUTE; }
-    c->nseg = n;
-    static const char *const skeys[] = {"name", "length_m", "depth_below_datum_m", "bottom_width_m", "side_slope",
-                                        "trench_height_m", "kind", NULL};
-    size_t i = 0;
-    for (const cJSON *s = arr->child; s; s = s->next, i++) {
-        char where[64];
-        snprintf(where, sizeof where, "channel.segments[%zu]", i);
-        if (!cJSON_IsObject(s)) { cli_error("%s: %s: expected an object", file, where); return EXIT_USAGE; }
-        if ((rc = cli_check_keys(file, s, where, skeys))) return rc;
-        fw_channel_segment *g = &c->segs[i];
-        const char *name = NULL, *kind = NULL;
-        if ((rc = cli_get_string(file, s, where, "name", 0, &name))) return rc;
-        snprintf(c->seg_names[i], sizeof c->seg_names[i], "%s", name ? name : "");
-        if (name) g->name = c->seg_names[i];
-        if ((rc = positive(file, s, where, "length_m", 1, &g->length_m, NULL))) return rc;
-        if ((rc = positive(file, s, where, "depth_below_datum_m", 1, &g->depth_below_datum_m, NULL))) return rc;
-        if ((rc = positive(file, s, where, "bottom_width_m", 1, &g->bottom_width_m, NULL))) return rc;
-        if ((rc = cli_get_number(file, s, where, "side_slope", 1, &g->side_slope, NULL))) return rc;
-        if ((rc = cli_get_number(file, s, where, "trench_height_m", 0, &g->trench_height_m, NULL))) return rc;
-        if ((rc = cli_get_string(file, s, where, "kind", 0, &kind))) return rc;
-        g->kind = FW_CHANNEL_AUTO;
-        fw_error err = {0};
-        if (kind && fw_channel_kind_parse(kind, &g->kind, &err) != FW_OK) {
-            cli_error("%s: %s.kind: %s", file, where, err.message);
-            return EXIT_USAGE;
-        }
-        if (fw_channel_segment_validate(g, &err) != FW_OK) return cli_core_error(file, where, &err);
-    }
+    c->segs = ch.segs;
+    c->seg_names = ch.names;
+    c->nseg = ch.n;
     c->tc.channel.segments = c->segs;
-    c->tc.channel.count = n;
+    c->tc.channel.count = c->nseg;
     return 0;
 }
 
@@ -193,7 +115,7 @@ int transit_case_parse_rao(const char *file, const cJSON *root, transit_case *c)
         for (const cJSON *f = files->child; f && !rc; f = f->next, i++) {
             if (!cJSON_IsString(f)) { cli_error("%s: rao.files[%zu]: expected a file name", file, i); rc = EXIT_USAGE; break; }
             char *p = env_path_join(file, f->valuestring);
-            if (!p) { rc = EXIT_COMPUTE; break; }
+            if (!p) { cli_error("out of memory"); rc = EXIT_COMPUTE; break; }
             char where[32];
             snprintf(where, sizeof where, "rao.files[%zu]", i);
             rc = load_table(file, where, p, "pdstrip", &t[i]);
@@ -309,9 +231,9 @@ static int strip_nodes(const char *file, const cJSON *root, transit_case *c)
     }
     c->strip_n_depth = cli_sort_uniq(c->strip_depth, nd);
     size_t nh = 0;
-    c->strip_heading[nh++] = c->heading_deg * PI / 180.0;
+    c->strip_heading[nh++] = c->heading_deg * FW_PI / 180.0;
     for (const cJSON *h = ph ? ph->child : NULL; h; h = h->next)
-        if (cJSON_IsNumber(h) && h->valuedouble >= 0.0 && h->valuedouble <= 180.0) c->strip_heading[nh++] = h->valuedouble * PI / 180.0;
+        if (cJSON_IsNumber(h) && h->valuedouble >= 0.0 && h->valuedouble <= 180.0) c->strip_heading[nh++] = h->valuedouble * FW_PI / 180.0;
     c->strip_n_heading = cli_sort_uniq(c->strip_heading, nh);
     (void)file;
     return 0;
@@ -400,7 +322,7 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
     c->file = file;
     cJSON *root = cli_load_json(file);
     if (!root) return EXIT_USAGE;
-    int rc = parse_ship(file, root, &c->tc.ship);
+    int rc = case_parse_ship(file, root, &c->tc.ship, NULL);
     if (!rc) rc = parse_channel(file, root, c);
     if (!rc) rc = case_parse_sea(file, root, &c->sea, &c->sea_params);
     const cJSON *transit = NULL, *crit = NULL, *sq = NULL;
@@ -417,7 +339,7 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
         rc = EXIT_USAGE;
     }
     if (!rc) rc = cli_get_number(file, transit, "transit", "heading_deg", 0, &course, &have_course);
-    if (!rc) rc = positive(file, transit, "transit", "duration_s", 0, &dur, &have_dur);
+    if (!rc) rc = cli_get_positive(file, transit, "transit", "duration_s", 0, &dur, &have_dur);
     /* wave heading relative to the ship */
     if (!rc) {
         const cJSON *sea = cJSON_GetObjectItemCaseSensitive(root, "sea");
@@ -502,7 +424,7 @@ int transit_case_load_ex(const char *file, transit_case *c, unsigned flags)
     if (rc) { transit_case_free(c); return rc; }
     c->file = file;
     c->tc.speed_m_s = speed_kn * FW_KNOT_M_S;
-    c->tc.heading_rad = c->heading_deg * PI / 180.0;
+    c->tc.heading_rad = c->heading_deg * FW_PI / 180.0;
     c->tc.duration_s = have_dur ? dur : 0.0;
     if (!(c->tc.speed_m_s > 0.0) && !have_dur) {
         cli_error("%s: transit.duration_s: needed when transit.speed_kn is 0", file);
@@ -562,7 +484,7 @@ int transit_case_policy(const transit_case *c, const fw_transit_case *tc, const 
     return fw_policy_compute(tc, fw_rao_factory_closed_form, NULL, g, alpha, c->grid.omega, c->grid.n, cells, err);
 }
 
-/* ------------------------------------------------------------ strip tables on threads */
+/* ------------------------------------------------------------ strip tables on threads (cli/pool.h) */
 
 typedef struct strip_job {
     const fw_strip_ship *ship;
@@ -573,24 +495,13 @@ typedef struct strip_job {
     int rc;
 } strip_job;
 
-typedef struct strip_pool {
-    strip_job *jobs;
-    size_t n, next;
-    pthread_mutex_t mu;
-} strip_pool;
-
-static void *strip_worker(void *arg)
+static int strip_job_run(size_t i, size_t worker, void *ctx)
 {
-    strip_pool *p = arg;
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        size_t i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        if (i >= p->n) return NULL;
-        strip_job *j = &p->jobs[i];
-        memset(&j->err, 0, sizeof j->err);
-        j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
-    }
+    strip_job *j = &((strip_job *)ctx)[i];
+    (void)worker;
+    memset(&j->err, 0, sizeof j->err);
+    j->rc = fw_strip_compute(j->ship, &j->g, &j->t, NULL, &j->info, &j->err);
+    return j->rc;
 }
 
 int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g, size_t threads, fw_rao_table **out,
@@ -610,13 +521,8 @@ int transit_case_strip_compute(const fw_strip_ship *ship, const fw_strip_grid *g
             j->g.depth_m = &g->depth_m[id];
             j->g.n_depth = 1;
         }
-    strip_pool pool = {jobs, nj, 0, PTHREAD_MUTEX_INITIALIZER};
-    pthread_t th[64];
-    size_t nth = 0;
-    for (size_t i = 1; i < threads && i < 64 && i < nj; i++)
-        if (pthread_create(&th[nth], NULL, strip_worker, &pool) == 0) nth++;
-    strip_worker(&pool);
-    for (size_t i = 0; i < nth; i++) pthread_join(th[i], NULL);
+    /* the first failure stops the pool; the jobs before it all ran, so the lowest failing index is reported */
+    cli_pool_run(nj, threads, strip_job_run, NULL, jobs, NULL);
     int rc = FW_OK;
     for (size_t i = 0; i < nj && rc == FW_OK; i++)
         if (jobs[i].rc != FW_OK) { rc = jobs[i].rc; if (err) *err = jobs[i].err; }

@@ -72,7 +72,7 @@ static int load_results(const char *in, const cJSON *root, results *r)
         const cJSON *nv = cJSON_GetObjectItemCaseSensitive(e, "npv_usd");
         s->npv = cJSON_IsNumber(nv) ? nv->valuedouble : NAN;
     }
-    r->days = 360.0;
+    r->days = FW_SIM_YEAR_DAYS;
     const cJSON *inp = cJSON_GetObjectItemCaseSensitive(r->root, "inputs");
     const cJSON *d = inp ? cJSON_GetObjectItemCaseSensitive(inp, "days") : NULL;
     if (cJSON_IsNumber(d) && d->valuedouble > 0) r->days = d->valuedouble;
@@ -134,7 +134,7 @@ static double money_unit(double vmax, const char **unit)
 
 static void period_unit(char *buf, size_t len, const char *what, double days)
 {
-    if (fabs(days - 360.0) < 1e-9) snprintf(buf, len, "%s per 360-day year", what);
+    if (fabs(days - FW_SIM_YEAR_DAYS) < 1e-9) snprintf(buf, len, "%s per 360-day year", what);
     else snprintf(buf, len, "%s per %g days", what, days);
 }
 
