@@ -340,13 +340,19 @@ static int all_finite(const cJSON *v, const char **bad)
     return 1;
 }
 
-int cli_write_json(const char *path, cJSON *root)
+int cli_json_check_finite(const cJSON *root)
 {
     const char *bad = NULL;
     if (!all_finite(root, &bad)) {
         cli_error("internal: %s is not finite; no output written", bad);
         return EXIT_COMPUTE;
     }
+    return 0;
+}
+
+int cli_write_json(const char *path, cJSON *root)
+{
+    if (cli_json_check_finite(root)) return EXIT_COMPUTE;
     char *text = cJSON_Print(root);
     if (!text) { cli_error("out of memory serialising the result"); return EXIT_COMPUTE; }
     size_t n = strlen(text);

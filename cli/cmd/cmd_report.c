@@ -8,6 +8,9 @@
 #include "report/page.h"
 #include "report/whatif.h"
 #include "result/guideline.h"
+#include "result/policy.h"
+#include "result/simulate.h"
+#include "result/ukc.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -84,18 +87,6 @@ static void attach_climate(cJSON *results, const char *simfile)
     }
 }
 
-/* Run a command of the CLI on argv and read back the JSON it wrote to json_file into *out. Only the steps that
- * have no result function on this branch go this way (step_ukc, step_policy, and step_sim for optimize and
- * simulate). */
-static int run_json(int (*fn)(int, char **), int argc, const char **argv, const char *json_file, cJSON **out)
-{
-    *out = NULL;
-    int rc = fn(argc, (char **)argv);
-    if (rc) return rc;
-    *out = cli_load_json(json_file);
-    return *out ? 0 : EXIT_COMPUTE;
-}
-
 /* Attach the input case `path` as results.CASE_KEY, then the result j as results.KEY (j is results' from here,
  * or freed). */
 static int attach_pair(cJSON *results, const char *case_key, const char *path, const char *key, cJSON *j)
@@ -106,58 +97,26 @@ static int attach_pair(cJSON *results, const char *case_key, const char *path, c
     return 0;
 }
 
-/* ---- the computations: each step puts the JSON of one command into *out ---- */
-
-/* The scratch file .work/NAME of a command's JSON. */
-static void scratch(char *buf, size_t n, const report_dir *d, const char *name)
+/* The lifetime simulation options of the report: reps 0 = the case's replications; progress off. */
+static result_sim_opts sim_opts(size_t reps, size_t threads)
 {
-    snprintf(buf, n, "%s/%s", d->data, name);
-}
-
-/* fairway ukc on the transit case */
-static int step_ukc(const project *p, const report_dir *d, cJSON **out)
-{
-    char f[1024];
-    scratch(f, sizeof f, d, "ukc.json");
-    const char *a[] = {"ukc", p->path[SRC_TRANSIT], "-o", f};
-    return run_json(cmd_ukc, 4, a, f, out);
-}
-
-/* fairway policy on the policy case */
-static int step_policy(const project *p, const report_dir *d, cJSON **out)
-{
-    char f[1024];
-    scratch(f, sizeof f, d, "policy.json");
-    const char *a[] = {"policy", p->path[SRC_POLICY], "-o", f};
-    return run_json(cmd_policy, 4, a, f, out);
-}
-
-/* fairway optimize (name "optimize") or fairway simulate ("simulate": the case's scenario and its convergence)
- * on the simulation case; reps 0: the case's replications */
-static int step_sim(const project *p, const report_dir *d, const char *name, int (*fn)(int, char **), size_t reps,
-                    size_t threads, cJSON **out)
-{
-    char f[1024], sreps[32], sthr[32];
-    snprintf(f, sizeof f, "%s/%s.json", d->data, name);
-    snprintf(sthr, sizeof sthr, "%zu", threads);
-    snprintf(sreps, sizeof sreps, "%zu", reps);
-    const char *a[] = {name, p->path[SRC_SIMULATION], "-o", f, "--quiet", "--threads", sthr, "--replications", sreps};
-    return run_json(fn, reps ? 9 : 7, a, f, out);
+    result_sim_opts o = {threads, reps, 1};
+    return o;
 }
 
 /* The computations, their results gathered into results: the single transit and the what-if table, the
  * entrance policy, the guidelines, the lifetime simulation. */
-static int compute(const project *p, const report_dir *d, size_t reps, size_t threads, int quiet, int nowhatif,
+static int compute(const project *p, size_t reps, size_t threads, int quiet, int nowhatif,
                    cJSON *results)
 {
     cJSON *j = NULL;
     int rc;
     report_progress(quiet, "single transit (fairway ukc %s)", p->path[SRC_TRANSIT]);
-    if ((rc = step_ukc(p, d, &j)) || (rc = attach_pair(results, "transit_case", p->path[SRC_TRANSIT], "ukc", j)))
+    if ((rc = result_ukc(p->path[SRC_TRANSIT], &j)) || (rc = attach_pair(results, "transit_case", p->path[SRC_TRANSIT], "ukc", j)))
         return rc;
     if (!nowhatif && (rc = whatif_table(p->path[SRC_TRANSIT], p, threads, quiet, results))) return rc;
     report_progress(quiet, "entrance policy (fairway policy %s)", p->path[SRC_POLICY]);
-    if ((rc = step_policy(p, d, &j)) || (rc = attach_pair(results, "policy_case", p->path[SRC_POLICY], "policy", j)))
+    if ((rc = result_policy(p->path[SRC_POLICY], &j)) || (rc = attach_pair(results, "policy_case", p->path[SRC_POLICY], "policy", j)))
         return rc;
     if (p->path[SRC_GUIDELINE]) {
         report_progress(quiet, "guidelines (fairway guideline %s)", p->path[SRC_GUIDELINE]);
@@ -170,11 +129,12 @@ static int compute(const project *p, const report_dir *d, size_t reps, size_t th
         snprintf(sreps, sizeof sreps, "%zu", reps);
         report_progress(quiet, "lifetime simulation (fairway optimize %s, %s replications, %zu threads)",
                         p->path[SRC_SIMULATION], reps ? sreps : "the case's", threads);
-        if ((rc = step_sim(p, d, "optimize", cmd_optimize, reps, threads, &j)) ||
+        result_sim_opts so = sim_opts(reps, threads);
+        if ((rc = result_optimize(p->path[SRC_SIMULATION], &so, &j)) ||
             (rc = attach_pair(results, "simulation_case", p->path[SRC_SIMULATION], "optimize", j)))
             return rc;
         report_progress(quiet, "the case's scenario and its convergence (fairway simulate %s)", p->path[SRC_SIMULATION]);
-        if ((rc = step_sim(p, d, "simulate", cmd_simulate, reps, threads, &j))) return rc;
+        if ((rc = result_simulate(p->path[SRC_SIMULATION], &so, &j))) return rc;
         cJSON_AddItemToObject(results, "simulate", j);
         attach_climate(results, p->path[SRC_SIMULATION]);
     }
@@ -214,6 +174,7 @@ static cJSON *results_new(const project *p, const char *in, int nowhatif)
 static int write_outputs(const report_dir *d, const project *p, const cJSON *results, const cli_text *figs,
                          const char *wasm, size_t wasm_n)
 {
+    if (cli_json_check_finite(results)) return EXIT_COMPUTE;
     char *rjson = cJSON_Print(results);
     if (!rjson || figs->oom) { free(rjson); cli_error("out of memory"); return EXIT_COMPUTE; }
     int rc = report_dir_write(d->work, "results.json", rjson, strlen(rjson));
@@ -269,7 +230,7 @@ static int report(const char *in, const char *out, const char *wasm_file, size_t
     if (!(wasm = read_wasm(wasm_file, nowhatif, &wasm_n))) { rc = EXIT_USAGE; goto fail; }
 
     results = results_new(&p, in, nowhatif);
-    if ((rc = compute(&p, &d, reps, threads, quiet, nowhatif, results))) goto fail;
+    if ((rc = compute(&p, reps, threads, quiet, nowhatif, results))) goto fail;
     /* charts: SVG inline in the page, PNG and SVG files */
     report_progress(quiet, "charts");
     if ((rc = report_charts(&p, results, d.charts, &figs))) goto fail;

@@ -129,11 +129,9 @@ int report_dir_open(const char *out, report_dir *d)
     snprintf(d->work, on + 16, "%.*s.fairway-tmp", (int)on, out);
     int rc = make_work(d->work);
     if (rc) return rc;
-    d->data = project_path_join(d->work, ".work");
     d->charts = project_path_join(d->work, "charts");
     d->inputs = project_path_join(d->work, "inputs");
-    if (!d->data || !d->charts || !d->inputs || mkdir(d->data, 0777) || mkdir(d->charts, 0777) ||
-        mkdir(d->inputs, 0777)) {
+    if (!d->charts || !d->inputs || mkdir(d->charts, 0777) || mkdir(d->inputs, 0777)) {
         cli_error("%s: cannot create: %s", d->work, strerror(errno));
         rm_tree(d->work);
         return EXIT_COMPUTE;
@@ -164,7 +162,6 @@ int report_dir_write(const char *dir, const char *name, const char *text, size_t
 
 int report_dir_finish(const report_dir *d, const project *p, const char *out)
 {
-    rm_tree(d->data);
     char *mk = project_path_join(d->work, ".fairway-work");
     if (mk) unlink(mk);
     free(mk);
@@ -182,7 +179,6 @@ void report_dir_abort(const report_dir *d)
 void report_dir_free(report_dir *d)
 {
     free(d->work);
-    free(d->data);
     free(d->charts);
     free(d->inputs);
     memset(d, 0, sizeof *d);

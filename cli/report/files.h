@@ -8,10 +8,9 @@
 
 #include "case/project.h"
 
-/* The work directory and its folders: .work (scratch, removed before the rename), charts, inputs (the
- * embedded cases). */
+/* The work directory and its folders: charts, inputs (the embedded cases). */
 typedef struct report_dir {
-    char *work, *data, *charts, *inputs;
+    char *work, *charts, *inputs;
 } report_dir;
 
 /* An existing DIR must be a directory that is empty or holds an earlier report: 0 or EXIT_USAGE. */
@@ -23,8 +22,7 @@ int report_dir_open(const char *out, report_dir *d);
 int report_dir_write_input(const report_dir *d, project *p, int k);
 /* Write n bytes of text to dir/name. 0 or EXIT_COMPUTE (message printed). */
 int report_dir_write(const char *dir, const char *name, const char *text, size_t n);
-/* Drop the scratch folder and the marker (and inputs if nothing was embedded), then put the work directory
- * in place of DIR. 0 or EXIT_COMPUTE (message printed). */
+/* Drop the marker (and inputs if nothing was embedded), then put the work directory in place of DIR. 0 or EXIT_COMPUTE (message printed). */
 int report_dir_finish(const report_dir *d, const project *p, const char *out);
 /* Remove the work directory (after an error). */
 void report_dir_abort(const report_dir *d);
