@@ -31,7 +31,7 @@ static const char main_help[] =
     "Exit status: 0 success, 1 failure while computing, 2 bad usage or bad input.\n"
     "Units are SI; every JSON field name carries its unit (hs_m, tz_s, omega_rad_s).\n";
 
-int cmd_rao(int argc, char **argv); /* cli/cmd_rao.c */
+int cmd_rao(int argc, char **argv); /* cli/cmd/cmd_rao.c */
 
 struct command {
     const char *name;

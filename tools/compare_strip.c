@@ -13,7 +13,7 @@
  *     stern (AP, keel) vertical-motion m0 in the modified Pierson-Moskowitz
  *     spectrum (Hs = 1 m) for Tz = 6..14 s; the fraction within 15%.
  * Prints Markdown (docs/strip_theory.md embeds it). With --charts DIR it also
- * writes PNG charts (cli/chart.h, 720 x 450 at scale 2) into DIR:
+ * writes PNG charts (cli/chart/chart.h, 720 x 450 at scale 2) into DIR:
  *   strip_veres_heave.png, strip_veres_pitch.png  heave and pitch/k against
  *       lambda/L, strip theory lines (fine grid) and VERES points, 0/10/15 kn;
  *   strip_pdstrip_m0_10kn.png, strip_pdstrip_m0_15kn.png  stern m0 against Tz,

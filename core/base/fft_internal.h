@@ -16,7 +16,7 @@
 #include "fairway/common.h"
 #include "fairway/fft.h"
 
-/* ---- built-in: mixed-radix Stockham + Bluestein (core/fft_builtin.c) ---- */
+/* ---- built-in: mixed-radix Stockham + Bluestein (core/base/fft_builtin.c) ---- */
 typedef struct fw_fft_builtin fw_fft_builtin;
 
 fw_fft_builtin *fw_fft_builtin_plan_new(size_t n, fw_error *err);
@@ -39,7 +39,7 @@ size_t fw_fft_builtin_factors(const fw_fft_builtin *plan, size_t *radix, size_t 
  * factors of n are transformed with Bluestein's chirp-z algorithm. */
 #define FW_FFT_BUILTIN_GENERIC_MAX 31
 
-/* ---- FFTW 3 wrapper (core/fft_fftw.c; compiled only with FW_FFT_FFTW) ---- */
+/* ---- FFTW 3 wrapper (core/base/fft_fftw.c; compiled only with FW_FFT_FFTW) ---- */
 #ifdef FW_FFT_FFTW
 typedef struct fw_fft_fftw fw_fft_fftw;
 

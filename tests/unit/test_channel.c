@@ -1,4 +1,4 @@
-/* Ship particulars and channel geometry (core/channel.c; docs/squat.md).
+/* Ship particulars and channel geometry (core/ship/channel.c; docs/squat.md).
  *
  * The ship is the 65,000 DWT bulk carrier of thesis Table 5.1: L = 274 m,
  * B = 32 m, T = 13 m, C_B = 0.8142 (C_M not given: 0.98).

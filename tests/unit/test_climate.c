@@ -1,5 +1,5 @@
 /* Sea-state sampling, Gamma alternative, persistence and generation checks
- * (thesis Ch. 6.3.1, 6.3.3; core/climate.c, core/gencheck.c).
+ * (thesis Ch. 6.3.1, 6.3.3; core/sea/climate.c, core/sim/gencheck.c).
  *
  * Expected values: the Cam Pha tables (Table 6.2/6.3, printed totals 100.37%),
  * class frequencies by chi-square at fixed seeds (p-values asserted > 0.01),

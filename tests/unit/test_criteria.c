@@ -1,4 +1,4 @@
-/* Poisson safety criteria (thesis Eq. 2.6, Table 2.7; core/criteria.c).
+/* Poisson safety criteria (thesis Eq. 2.6, Table 2.7; core/design/criteria.c).
  *
  * Expected values: closed forms (k = 1: lambda = -ln(1 - P); k = 2: P = 1 - e^-L (1 + L)),
  * long-double sums of the Poisson series written here, and the rows of Table 2.7:

@@ -1,4 +1,4 @@
-/* Net present value and risk-reduction benefit (thesis Eq. 2.7-2.8; core/economics.c).
+/* Net present value and risk-reduction benefit (thesis Eq. 2.7-2.8; core/design/economics.c).
  * Expected values: the annuity closed form (1 - (1 + r)^-N) / r, direct sums in
  * long double written here, and hand arithmetic. */
 #include <check.h>

@@ -1,4 +1,4 @@
-/* Design-guideline widths and depths (thesis Ch. 2.2, App. A; core/guidelines.c).
+/* Design-guideline widths and depths (thesis Ch. 2.2, App. A; core/design/guidelines.c).
  *
  * Expected values are hand computations from the tables as printed in the
  * thesis (written out next to each check), and the thesis's own Tables 2.5

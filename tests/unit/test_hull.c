@@ -1,5 +1,5 @@
 /* Hull offsets, hydrostatics, resampling and the hull from particulars
- * (core/hull.c, core/hull_particulars.c; docs/strip_hull.md).
+ * (core/ship/hull.c, core/ship/hull_particulars.c; docs/strip_hull.md).
  *
  * Independent references used:
  *  - S175: the VERES (ShipX) data-check hydrostatics in

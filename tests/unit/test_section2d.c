@@ -1,4 +1,4 @@
-/* 2-D section hydrodynamics (core/section2d.c, docs/strip_section.md).
+/* 2-D section hydrodynamics (core/ship/section2d.c, docs/strip_section.md).
  * Every expected value comes from an independent source, named per test:
  * closed forms, physical limits (energy flux, lubrication flow, long-wave
  * theory), Ursell's (1949) multipole method for the semicircle written

@@ -1,4 +1,4 @@
-/* Lifetime simulation (core/simulate.c, thesis Ch. 6.3): expectations computed by hand, independently of
+/* Lifetime simulation (core/sim/simulate.c, thesis Ch. 6.3): expectations computed by hand, independently of
  * the code: Poisson departures, the calm-water tidal window of a single harmonic, the top-up draft at the
  * highest tide, determinism across replication order. */
 #include <check.h>

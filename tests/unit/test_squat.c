@@ -1,4 +1,4 @@
-/* Squat (core/squat.c; docs/squat.md).
+/* Squat (core/ship/squat.c; docs/squat.md).
  *
  * Reference case, computed by hand: the 65,000 DWT bulk carrier of thesis
  * Table 5.1 (L 274 m, B 32 m, T 13 m, C_B 0.8142, C_M 0.98 by default) at

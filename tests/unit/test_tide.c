@@ -1,5 +1,5 @@
 /* Harmonic tide, residual, level statistics, calibration and the level
- * series source (thesis Ch. 6.3.1, Table 6.1; core/tide.c).
+ * series source (thesis Ch. 6.3.1, Table 6.1; core/sea/tide.c).
  *
  * Closed forms: for z = Z0 + A cos(theta), theta uniform, z > Z0 + A cos(pi p)
  * <=> |theta| < pi p, so the level exceeded a fraction p of the time is
