@@ -56,6 +56,7 @@ static const struct command commands[] = {
 
 int main(int argc, char **argv)
 {
+    cli_json_init();
     if (argc < 2) {
         fputs(main_help, stderr);
         return EXIT_USAGE;

@@ -9,8 +9,8 @@ typedef struct pool {
     cli_pool_job job;
     cli_pool_tick tick;
     void *ctx;
-    int rc;           /* the first failure, 0 if none */
-    size_t failed;    /* its job */
+    int rc;           /* the status of the failed job of lowest index, 0 if none */
+    size_t failed;    /* that index */
     pthread_mutex_t mu;
 } pool;
 
@@ -28,7 +28,7 @@ static void run_jobs(pool *p, size_t worker)
         if (i >= p->n) return;
         int rc = p->job(i, worker, p->ctx);
         pthread_mutex_lock(&p->mu);
-        if (rc && !p->rc) {
+        if (rc && (!p->rc || i < p->failed)) { /* the lowest failing index: what one thread would report */
             p->rc = rc;
             p->failed = i;
         }

@@ -15,9 +15,10 @@ typedef void (*cli_pool_tick)(size_t done, void *ctx);
 size_t cli_pool_threads(size_t n, size_t threads);
 
 /* Run jobs 0..n-1 on cli_pool_threads(n, threads) threads, the calling thread being worker 0 (a thread
- * that cannot be started leaves its share to the others). Returns 0 when every job returned 0; else the
- * status of the first job that failed, after which no job is started (*failed, if not NULL, is its
- * index). */
+ * that cannot be started leaves its share to the others). Jobs are handed out in index order; after a
+ * failure no job is started. Returns 0 when every job returned 0; else the status of the failed job of
+ * lowest index (*failed, if not NULL, is that index): every job below it had been started and ran to its
+ * end, so this is the failure one thread would report, whatever the thread count. */
 int cli_pool_run(size_t n, size_t threads, cli_pool_job job, cli_pool_tick tick, void *ctx, size_t *failed);
 
 #endif

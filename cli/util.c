@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -329,6 +330,23 @@ int cli_write_output(const char *path, const char *text)
     return 0;
 }
 
+/* Set when cJSON could not allocate a node: cJSON then leaves the node out silently, so every writer of a
+ * result asks cli_json_check_finite, which fails on it. Atomic: results may be built on pool threads. */
+static atomic_int cjson_oom;
+
+static void *cjson_malloc(size_t n)
+{
+    void *p = malloc(n);
+    if (!p) atomic_store(&cjson_oom, 1);
+    return p;
+}
+
+void cli_json_init(void)
+{
+    cJSON_Hooks h = {cjson_malloc, free};
+    cJSON_InitHooks(&h);
+}
+
 static int all_finite(const cJSON *v, const char **bad)
 {
     if (cJSON_IsNumber(v) && !isfinite(v->valuedouble)) {
@@ -342,6 +360,10 @@ static int all_finite(const cJSON *v, const char **bad)
 
 int cli_json_check_finite(const cJSON *root)
 {
+    if (atomic_load(&cjson_oom)) {
+        cli_error("out of memory building the result; no output written");
+        return EXIT_COMPUTE;
+    }
     const char *bad = NULL;
     if (!all_finite(root, &bad)) {
         cli_error("internal: %s is not finite; no output written", bad);

@@ -66,9 +66,14 @@ void cli_output_mode(int fd);
 
 /* Serialise `root` (checking that no number is NaN/inf) and write it. */
 int cli_write_json(const char *path, cJSON *root);
-/* 0 if every number in root is finite; else prints "internal: KEY is not finite; no output written" and
- * returns EXIT_COMPUTE (cli_write_json checks this; so does any other writer of a result). */
+/* 0 if root is whole and every number in it is finite; else prints "out of memory building the result" (a
+ * cJSON allocation failed since cli_json_init, so a node is missing) or "internal: KEY is not finite", with
+ * "no output written", and returns EXIT_COMPUTE. cli_write_json checks this; so does any other writer of a
+ * result. */
 int cli_json_check_finite(const cJSON *root);
+/* Route cJSON's allocations through a wrapper that records a failure (for cli_json_check_finite); main
+ * calls it first. */
+void cli_json_init(void);
 
 /* Parse a strictly numeric option value; prints "OPTION: ..." and returns EXIT_USAGE on error. */
 int cli_parse_double(const char *opt, const char *s, double *out);

@@ -53,7 +53,7 @@ void progress_end(const progress *p)
 }
 
 /* The state of one thread of a pool run (cli/pool.h): its scenario cache, and the error of its job that
- * failed (failed_job; the pool names the first failure, whose thread then takes no more jobs). */
+ * failed (failed_job; the pool names the failure of lowest index, and a thread takes no job after a failure). */
 typedef struct sim_worker {
     fw_sim_cache *cache;
     fw_error err;
