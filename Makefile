@@ -116,10 +116,15 @@ check-unit: $(BUILD)/test_core
 	@echo "== unit tests: FFT=$(FFT)$(if $(SAN), with sanitizers) =="
 	CK_FORK=$(if $(SAN),no,yes) ASAN_OPTIONS=detect_leaks=1 $(BUILD)/test_core
 
-## check-cli: golden tests of the fairway CLI
-check-cli: $(BIN) $(BUILD)/jsoncmp
+## check-cli: golden tests of the fairway CLI, and the tests of its thread pool (tests/pool)
+check-cli: $(BIN) $(BUILD)/jsoncmp $(BUILD)/test_pool
+	@echo "== CLI thread pool =="
+	CK_FORK=$(if $(SAN),no,yes) $(BUILD)/test_pool
 	@echo "== CLI golden tests (FFT=$(FFT)) =="
 	sh tests/cli/run.sh $(abspath $(BIN)) $(abspath $(BUILD)/jsoncmp)
+
+$(BUILD)/test_pool: tests/pool/test_pool.c $(BUILD)/cli/pool.o cli/pool.h
+	$(CC) -Icli $(PKG_CHECK_CFLAGS) $(ALL_CFLAGS) -o $@ $< $(BUILD)/cli/pool.o $(PKG_CHECK_LIBS) -pthread
 
 $(BUILD)/jsoncmp: tests/cli/jsoncmp.c | $(BUILD)
 	$(CC) $(PKG_CJSON) $(ALL_CFLAGS) -o $@ $< -lcjson -lm
