@@ -43,16 +43,23 @@ static cJSON *new_root(void)
     return root;
 }
 
-static cJSON *simulate_json(const sim_case *c, const scen_result *r, size_t nrep, uint64_t seed)
+/* The JSON of both commands: the inputs, the scenarios (one for simulate), then simulate's running mean of
+ * the waiting time or optimize's least-cost bed levels, then the generation checks (inter-departure
+ * times at the case's ships_per_year). */
+static cJSON *results_json(const sim_case *c, const scen_result *r, size_t ns, size_t nrep, uint64_t seed,
+                           int optimize)
 {
     cJSON *root = new_root();
     if (!root) return NULL;
     sim_inputs_json(root, c, nrep, seed);
     cJSON *arr = cJSON_AddArrayToObject(root, "scenarios");
-    cJSON *o = cJSON_CreateObject();
-    sim_scen_json(o, r);
-    cJSON_AddItemToArray(arr, o);
-    cli_add_array(root, "running_mean_waiting_h", r->running_wait, nrep);
+    for (size_t i = 0; i < ns; i++) {
+        cJSON *o = cJSON_CreateObject();
+        sim_scen_json(o, &r[i]);
+        cJSON_AddItemToArray(arr, o);
+    }
+    if (optimize) sim_optimum_json(root, c, r);
+    else cli_add_array(root, "running_mean_waiting_h", r->running_wait, nrep);
     if (sim_gencheck_json(root, c, seed, c->ships_per_year)) { cJSON_Delete(root); return NULL; }
     return root;
 }
@@ -64,38 +71,20 @@ int result_simulate_ex(const char *case_file, const result_sim_opts *o, const re
     int rc = begin(case_file, o, x, &run);
     if (rc) return rc;
     sim_case *c = run.c;
-    size_t threads = run.threads, nrep = run.nrep;
-    uint64_t seed = run.seed;
     scen_result r;
     memset(&r, 0, sizeof r);
     c->n_bed = c->n_speed = c->n_ships = 0; /* simulate: the case's own scenario */
     if (!(rc = sim_validate_and_warn(c))) {
         progress pg;
-        progress_start(&pg, !o->quiet && isatty(2), "simulate", "replications", nrep);
-        rc = sim_run_scenario(c, c->bed_level_m, c->speed_kn, c->ships_per_year, nrep, seed, NULL, threads, &pg, &r);
+        progress_start(&pg, !o->quiet && isatty(2), "simulate", "replications", run.nrep);
+        rc = sim_run_scenario(c, c->bed_level_m, c->speed_kn, c->ships_per_year, run.nrep, run.seed, NULL, run.threads,
+                              &pg, &r);
         progress_end(&pg);
     }
-    if (!rc && !(*out = simulate_json(c, &r, nrep, seed))) rc = EXIT_COMPUTE;
+    if (!rc && !(*out = results_json(c, &r, 1, run.nrep, run.seed, 0))) rc = EXIT_COMPUTE;
     free(r.running_wait);
     sim_case_free(c);
     return rc;
-}
-
-static cJSON *optimize_json(const sim_case *c, const scen_result *r, size_t ns, size_t nrep, uint64_t seed)
-{
-    cJSON *root = new_root();
-    if (!root) return NULL;
-    sim_inputs_json(root, c, nrep, seed);
-    cJSON *arr = cJSON_AddArrayToObject(root, "scenarios");
-    for (size_t i = 0; i < ns; i++) {
-        cJSON *o = cJSON_CreateObject();
-        sim_scen_json(o, &r[i]);
-        cJSON_AddItemToArray(arr, o);
-    }
-    sim_optimum_json(root, c, r);
-    /* the generation checks as fairway simulate prints them (inter-departure times at the case's ships_per_year) */
-    if (sim_gencheck_json(root, c, seed, c->ships_per_year)) { cJSON_Delete(root); return NULL; }
-    return root;
 }
 
 int result_optimize_ex(const char *case_file, const result_sim_opts *o, const result_sim_extra *x, cJSON **out)
@@ -105,8 +94,6 @@ int result_optimize_ex(const char *case_file, const result_sim_opts *o, const re
     int rc = begin(case_file, o, x, &run);
     if (rc) return rc;
     sim_case *c = run.c;
-    size_t threads = run.threads, nrep = run.nrep;
-    uint64_t seed = run.seed;
     if (!c->n_bed) { c->g_bed[0] = c->bed_level_m; c->n_bed = 1; }
     if (!c->n_speed) { c->g_speed[0] = c->speed_kn; c->n_speed = 1; }
     if (!c->n_ships) { c->g_ships[0] = c->ships_per_year; c->n_ships = 1; }
@@ -114,8 +101,8 @@ int result_optimize_ex(const char *case_file, const result_sim_opts *o, const re
     if ((rc = sim_validate_and_warn(c))) { sim_case_free(c); return rc; }
     scen_result *r = calloc(ns, sizeof *r);
     if (!r) { cli_error("out of memory"); sim_case_free(c); return EXIT_COMPUTE; }
-    rc = sim_run_grid(c, nrep, seed, threads, o->quiet, r);
-    if (!rc && !(*out = optimize_json(c, r, ns, nrep, seed))) rc = EXIT_COMPUTE;
+    rc = sim_run_grid(c, run.nrep, run.seed, run.threads, o->quiet, r);
+    if (!rc && !(*out = results_json(c, r, ns, run.nrep, run.seed, 1))) rc = EXIT_COMPUTE;
     if (!rc && x && x->csv && !(*x->csv = sim_csv(r, ns))) {
         cli_error("out of memory");
         rc = EXIT_COMPUTE;
