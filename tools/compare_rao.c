@@ -165,16 +165,7 @@ static fw_transit_tf *stern_tf(const fw_rao_source *src, const fw_rao_query *q, 
     return tf;
 }
 
-static fw_response response(const fw_transit_tf *tf, double tz)
-{
-    fw_sea_params p = {FW_SPECTRUM_PM_MODIFIED, 1.0, tz, 0.0, 0.0};
-    fw_spectrum s;
-    fw_response r;
-    fw_error e = {0};
-    if (fw_spectrum_init(&s, &p, &e)) die("spectrum", &e);
-    if (fw_response_compute(tf, &s, &r, NULL, &e)) die("response", &e);
-    return r;
-}
+static fw_response response(const fw_transit_tf *tf, double tz) { return tool_response_pm("compare_rao", tf, tz); }
 
 #define N_TZ 9 /* Tz = 6..14 s */
 

@@ -249,16 +249,7 @@ static fw_transit_tf *stern_tf(const fw_rao_source *src, const fw_rao_query *q, 
     return tf;
 }
 
-static double m0_of(const fw_transit_tf *tf, double tz)
-{
-    fw_sea_params p = {FW_SPECTRUM_PM_MODIFIED, 1.0, tz, 0.0, 0.0};
-    fw_spectrum s;
-    fw_response r;
-    fw_error e = {0};
-    if (fw_spectrum_init(&s, &p, &e)) die("spectrum", &e);
-    if (fw_response_compute(tf, &s, &r, NULL, &e)) die("response", &e);
-    return r.m0;
-}
+static double m0_of(const fw_transit_tf *tf, double tz) { return tool_response_pm("compare_strip", tf, tz).m0; }
 
 /* m0 kept for the charts: depth index 0 = h/T 1.3, 1 = h/T 2.0, 2 = deep; speed index 0 = 10 kn, 1 = 15 kn. */
 #define N_TZF 33 /* Tz 6..14 s in steps of 0.25 s for the strip lines */

@@ -45,4 +45,16 @@ static inline fw_rao_table *tool_load_table(const char *prog, const char *path, 
     return t;
 }
 
+/* The response of tf to a modified Pierson-Moskowitz sea of Hs = 1 m and zero-crossing period tz (Eq. 5.38). */
+static inline fw_response tool_response_pm(const char *prog, const fw_transit_tf *tf, double tz)
+{
+    fw_sea_params p = {FW_SPECTRUM_PM_MODIFIED, 1.0, tz, 0.0, 0.0};
+    fw_spectrum s;
+    fw_response r;
+    fw_error e = {0};
+    if (fw_spectrum_init(&s, &p, &e)) tool_die(prog, "spectrum", &e);
+    if (fw_response_compute(tf, &s, &r, NULL, &e)) tool_die(prog, "response", &e);
+    return r;
+}
+
 #endif
