@@ -224,6 +224,6 @@ clean:
 # (fixtures/rao), printed as Markdown for docs/strip_theory.md. Run from the repo root:
 #   make BUILD=build/fftw build/fftw/compare_strip && build/fftw/compare_strip [--charts docs/img] [N_STATIONS [N_PANELS]]
 # (--charts DIR also writes the PNG charts of docs/strip_theory.md section 6, via the CLI's chart module).
-COMPARE_STRIP_CHART_OBJ := $(addprefix $(BUILD)/cli/chart/,chart.o chart_layout.o chart_png.o raster.o font.o)
+COMPARE_STRIP_CHART_OBJ := $(addprefix $(BUILD)/cli/chart/,chart.o chart_layout.o chart_png.o raster.o font.o) $(BUILD)/cli/outfile.o
 $(BUILD)/compare_strip: tools/compare_strip.c $(COMPARE_STRIP_CHART_OBJ) $(LIB) $(HEADERS) cli/chart/chart.h
 	$(CC) $(CPPFLAGS) -Icli $(ALL_CFLAGS) -o $@ $< $(COMPARE_STRIP_CHART_OBJ) $(LIB) -lpng16 $(LDLIBS_CORE)

@@ -1,5 +1,6 @@
 /* CLI helpers: diagnostics, JSON field access with named errors, atomic output. */
 #include "util.h"
+#include "outfile.h"
 
 #include <errno.h>
 #include <math.h>
@@ -284,14 +285,6 @@ int cli_add_number(cJSON *obj, const char *key, double v)
     return cJSON_AddNumberToObject(obj, key, v) ? 0 : 1;
 }
 
-void cli_output_mode(int fd)
-{
-    /* mkstemp creates 0600; give the output the mode a plain fopen would (0666 & ~umask) */
-    mode_t m = umask(0);
-    umask(m);
-    (void)fchmod(fd, 0666 & ~m);
-}
-
 int cli_write_output(const char *path, const char *text)
 {
     if (!path || strcmp(path, "-") == 0) {
@@ -301,32 +294,20 @@ int cli_write_output(const char *path, const char *text)
         }
         return 0;
     }
-    size_t n = strlen(path);
-    char *tmp = malloc(n + 16);
-    if (!tmp) { cli_error("%s: out of memory", path); return EXIT_COMPUTE; }
-    snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
+    cli_outfile o;
+    if (!cli_outfile_open(&o, path)) {
+        if (errno == EISDIR) {
+            cli_error("%s: is a directory (give a file name)", path);
+            return EXIT_USAGE;
+        }
         cli_error("%s: cannot create: %s", path, strerror(errno));
-        free(tmp);
         return EXIT_COMPUTE;
     }
-    cli_output_mode(fd);
-    FILE *f = fdopen(fd, "wb");
-    int bad = !f;
-    if (f) {
-        bad = fputs(text, f) == EOF;
-        bad |= fclose(f) != 0;
-    } else {
-        close(fd);
-    }
-    if (bad || rename(tmp, path) != 0) {
+    int ok = fputs(text, o.f) != EOF;
+    if (cli_outfile_close(&o, ok) != 0) {
         cli_error("%s: cannot write: %s", path, strerror(errno));
-        unlink(tmp);
-        free(tmp);
         return EXIT_COMPUTE;
     }
-    free(tmp);
     return 0;
 }
 

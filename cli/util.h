@@ -57,12 +57,10 @@ cJSON *cli_add_array(cJSON *obj, const char *key, const double *v, size_t n);
 /* Add a number, refusing NaN and infinity (prints an error naming key, returns 1). */
 int cli_add_number(cJSON *obj, const char *key, double v);
 
-/* Write text to `path` atomically (temporary file + rename), or to stdout if
- * path is NULL or "-". Returns 0, or prints an error and returns EXIT_COMPUTE. */
+/* Write text to `path` (cli/outfile.h: a regular file atomically by a temporary file and a rename, a
+ * symlink's target, a device or FIFO directly), or to stdout if path is NULL or "-". Returns 0, or prints
+ * an error and returns EXIT_USAGE (path is a directory) or EXIT_COMPUTE. */
 int cli_write_output(const char *path, const char *text);
-
-/* Give a file made by mkstemp the mode of a plain fopen (0666 & ~umask). */
-void cli_output_mode(int fd);
 
 /* Serialise `root` (checking that no number is NaN/inf) and write it. */
 int cli_write_json(const char *path, cJSON *root);

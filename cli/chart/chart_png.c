@@ -11,6 +11,7 @@
 #include "chart/chart.h"
 #include "chart/font.h"
 #include "chart/raster.h"
+#include "outfile.h"
 
 typedef struct text_ctx {
     raster_path *path;
@@ -113,25 +114,11 @@ int chart_render_png(const chart *c, int width, int height, double scale, const 
     chart_scene_free(&sc);
     if (rc) { raster_free(r); errno = ENOMEM; return -1; }
 
-    size_t n = strlen(path);
-    char *tmp = malloc(n + 16);
-    if (!tmp) { raster_free(r); errno = ENOMEM; return -1; }
-    snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) { int e = errno; free(tmp); raster_free(r); errno = e; return -1; }
-    { /* the mode a plain fopen would give (mkstemp makes 0600) */
-        mode_t um = umask(0);
-        umask(um);
-        (void)fchmod(fd, 0666 & ~um);
-    }
-    FILE *f = fdopen(fd, "wb");
-    if (!f) { int e = errno; close(fd); unlink(tmp); free(tmp); raster_free(r); errno = e; return -1; }
-    int bad = write_png(f, r);
+    cli_outfile o;
+    if (!cli_outfile_open(&o, path)) { int e = errno; raster_free(r); errno = e; return -1; }
+    int bad = write_png(o.f, r);
     int e = bad ? EIO : 0;
-    if (fclose(f) != 0 && !bad) { bad = 1; e = errno; }
-    if (!bad && rename(tmp, path) != 0) { bad = 1; e = errno; }
-    if (bad) unlink(tmp);
-    free(tmp);
+    if (cli_outfile_close(&o, !bad) != 0 && !bad) { bad = 1; e = errno; }
     raster_free(r);
     if (bad) { errno = e; return -1; }
     return 0;

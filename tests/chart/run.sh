@@ -16,7 +16,7 @@ trap 'rm -rf "$scratch"' EXIT
 ${CC:-cc} -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Werror \
     ${CFLAGS:--O2 -g} -D_POSIX_C_SOURCE=200809L $(pkg-config --cflags libpng) -I"$cli" -I"$cli/../core/include" \
     -o "$build/chart-test/test_chart" "$here/test_chart.c" \
-    "$cli/chart/chart.c" "$cli/chart/chart_layout.c" "$cli/chart/chart_svg.c" "$cli/chart/chart_png.c" "$cli/chart/raster.c" "$cli/chart/font.c" \
+    "$cli/chart/chart.c" "$cli/chart/chart_layout.c" "$cli/chart/chart_svg.c" "$cli/chart/chart_png.c" "$cli/chart/raster.c" "$cli/chart/font.c" "$cli/outfile.c" \
     $(pkg-config --libs libpng) -lm
 "$build/chart-test/test_chart" "$here" "$scratch" ${2:-}
 if [ -n "${FAIRWAY:-}" ]; then

@@ -1,0 +1,1 @@
+$FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json -o /dev/stdout > $OUT/a && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json | cmp - $OUT/a && test -L /dev/stdout && echo "-o /dev/stdout writes to standard output"

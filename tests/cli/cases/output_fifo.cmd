@@ -1,0 +1,1 @@
+mkfifo $OUT/p && { timeout 20 cat $OUT/p > $OUT/got & } && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json -o $OUT/p && wait && test -p $OUT/p && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json | cmp - $OUT/got && echo "a FIFO is written to, not replaced"

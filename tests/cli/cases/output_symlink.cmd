@@ -1,0 +1,1 @@
+printf old > $OUT/target.json && ln -s target.json $OUT/link.json && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json -o $OUT/link.json && test -L $OUT/link.json && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json | cmp - $OUT/target.json && echo "the link stays a link; its target holds the output"

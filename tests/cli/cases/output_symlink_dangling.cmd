@@ -1,0 +1,1 @@
+ln -s new.json $OUT/link.json && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json -o $OUT/link.json && test -L $OUT/link.json && $FAIRWAY spectrum $FIX/cases/pm_hs2_tz8.json | cmp - $OUT/new.json && echo "a dangling link: its target is created"
