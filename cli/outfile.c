@@ -125,3 +125,43 @@ int cli_outfile_close(cli_outfile *o, int ok)
     if (!ok) { errno = e ? e : EIO; return -1; }
     return 0;
 }
+
+/* The folder of path ("." for a bare name); malloc'ed or NULL. */
+static char *folder_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash) return strdup(".");
+    size_t n = slash == path ? 1 : (size_t)(slash - path);
+    char *d = malloc(n + 1);
+    if (!d) return NULL;
+    memcpy(d, path, n);
+    d[n] = '\0';
+    return d;
+}
+
+int cli_outfile_check(const char *path, const char *const *inputs, size_t n, size_t *which)
+{
+    if (!path || !strcmp(path, "-")) return CLI_OUTFILE_OK;
+    struct stat st, si;
+    char *target = is_device_path(path) ? strdup(path) : resolve(path, &st);
+    if (!target) return errno == ENOMEM ? CLI_OUTFILE_OK : CLI_OUTFILE_BAD_LINK;
+    if (is_device_path(path) && stat(path, &st) != 0) memset(&st, 0, sizeof st);
+    int rc = CLI_OUTFILE_OK;
+    if (S_ISDIR(st.st_mode)) rc = CLI_OUTFILE_IS_DIRECTORY;
+    for (size_t i = 0; !rc && st.st_mode && i < n; i++)
+        if (inputs[i] && stat(inputs[i], &si) == 0 && si.st_dev == st.st_dev && si.st_ino == st.st_ino) {
+            if (which) *which = i;
+            rc = CLI_OUTFILE_IS_INPUT;
+        }
+    if (!rc && st.st_mode && !S_ISREG(st.st_mode)) { /* written directly */
+        if (access(target, W_OK) != 0) rc = CLI_OUTFILE_NOT_WRITABLE;
+    } else if (!rc) { /* a temporary file beside the target */
+        char *dir = folder_of(target);
+        struct stat sd;
+        if (dir && (stat(dir, &sd) != 0 || !S_ISDIR(sd.st_mode))) rc = CLI_OUTFILE_NO_FOLDER;
+        else if (dir && access(dir, W_OK | X_OK) != 0) rc = CLI_OUTFILE_NOT_WRITABLE;
+        free(dir);
+    }
+    free(target);
+    return rc;
+}

@@ -27,4 +27,20 @@ FILE *cli_outfile_open(cli_outfile *o, const char *path);
  * (then nothing was put in place). o is emptied in every case. */
 int cli_outfile_close(cli_outfile *o, int ok);
 
+/* What cli_outfile_check found wrong with an output path (0: nothing). */
+enum cli_outfile_problem {
+    CLI_OUTFILE_OK = 0,
+    CLI_OUTFILE_IS_DIRECTORY, /* the path (or its link's target) is a directory */
+    CLI_OUTFILE_IS_INPUT,     /* it is the same file as inputs[*which] */
+    CLI_OUTFILE_NO_FOLDER,    /* its folder does not exist */
+    CLI_OUTFILE_NOT_WRITABLE, /* its folder (or the device) is not writable */
+    CLI_OUTFILE_BAD_LINK      /* a link that cannot be followed (a loop); errno says why */
+};
+
+/* Check, before any work, that cli_outfile_open(path) can succeed and would not overwrite one of the
+ * n input files (compared as files: the same device and inode, whatever the names). NULL or "-"
+ * (standard output) is fine. Returns a cli_outfile_problem; *which (if not NULL) is the index of the
+ * input for CLI_OUTFILE_IS_INPUT. */
+int cli_outfile_check(const char *path, const char *const *inputs, size_t n, size_t *which);
+
 #endif

@@ -285,6 +285,21 @@ int cli_add_number(cJSON *obj, const char *key, double v)
     return cJSON_AddNumberToObject(obj, key, v) ? 0 : 1;
 }
 
+int cli_check_output(const char *opt, const char *path, const char *const *inputs)
+{
+    size_t n = 0, which = 0;
+    while (inputs && inputs[n]) n++;
+    switch (cli_outfile_check(path, inputs, n, &which)) {
+    case CLI_OUTFILE_OK: return 0;
+    case CLI_OUTFILE_IS_DIRECTORY: cli_error("%s: %s: is a directory (give a file name)", opt, path); break;
+    case CLI_OUTFILE_IS_INPUT: cli_error("%s: %s: is the input file %s (give another name)", opt, path, inputs[which]); break;
+    case CLI_OUTFILE_NO_FOLDER: cli_error("%s: %s: its folder does not exist", opt, path); break;
+    case CLI_OUTFILE_NOT_WRITABLE: cli_error("%s: %s: not writable (its folder, or the file)", opt, path); break;
+    default: cli_error("%s: %s: cannot follow the link: %s", opt, path, strerror(errno)); break;
+    }
+    return EXIT_USAGE;
+}
+
 int cli_write_output(const char *path, const char *text)
 {
     if (!path || strcmp(path, "-") == 0) {

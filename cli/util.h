@@ -62,6 +62,12 @@ int cli_add_number(cJSON *obj, const char *key, double v);
  * an error and returns EXIT_USAGE (path is a directory) or EXIT_COMPUTE. */
 int cli_write_output(const char *path, const char *text);
 
+/* Check the output path `path` of option `opt` ("-o", "--csv") before any work (cli_outfile_check): 0, or
+ * prints "OPT: PATH: is a directory" / "is the input file IN" / "its folder does not exist" / "not
+ * writable" and returns EXIT_USAGE. inputs: the command's input files, NULL-terminated (may be
+ * NULL). */
+int cli_check_output(const char *opt, const char *path, const char *const *inputs);
+
 /* Serialise `root` (checking that no number is NaN/inf) and write it. */
 int cli_write_json(const char *path, cJSON *root);
 /* 0 if root is whole and every number in it is finite; else prints "out of memory building the result" (a

@@ -16,6 +16,11 @@ same=0
 diff=0
 for cmdf in "$here"/tests/cli/cases/$GLOB.cmd; do
     name=$(basename "$cmdf" .cmd)
+    case "$name" in
+    output_dev_*) # a binary from before cli/outfile.c would replace /dev/stdout with a regular file
+        echo "skipped $name (writes to /dev/)"
+        continue ;;
+    esac
     for side in old new; do
         if [ $side = old ]; then FAIRWAY=$OLD; else FAIRWAY=$NEW; fi
         OUT="$tmp/$side/$name"

@@ -123,6 +123,7 @@ int cmd_chart(int argc, char **argv)
     const char *ext = cli_path_ext(out);
     int svg = !strcasecmp(ext, ".svg"), png = !strcasecmp(ext, ".png");
     if (!svg && !png) { cli_error("-o: unknown extension '%s' of '%s' (use .png or .svg)", ext, out); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
 
     chart *c = NULL;
     chart_case_opts co = {kc_max};

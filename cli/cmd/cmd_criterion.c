@@ -108,6 +108,7 @@ int cmd_criterion(int argc, char **argv)
     }
     if (!have_years) { cli_error("criterion: --years is required"); return EXIT_USAGE; }
     if (!have_n) { cli_error("criterion: --transits-per-year is required"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, NULL)) return EXIT_USAGE;
 
     fw_criterion c;
     fw_error err = {0};

@@ -334,6 +334,7 @@ int cmd_guideline(int argc, char **argv)
         }
     }
     if (!in && !tables) { cli_error("guideline: missing CASE.json (see fairway guideline --help)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
 
     fw_gl_tables *tab = fw_gl_tables_new();
     if (!tab) { cli_error("out of memory"); return EXIT_COMPUTE; }

@@ -93,6 +93,7 @@ int cmd_policy(int argc, char **argv)
         else { cli_error("policy: more than one case file given ('%s')", a); return EXIT_USAGE; }
     }
     if (!in) { cli_error("policy: missing CASE.json (see fairway policy --help)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
     result_policy_run r;
     int rc = result_policy_compute(in, &r);
     if (rc) return rc;

@@ -87,6 +87,7 @@ int cmd_psd(int argc, char **argv)
         }
     }
     if (!in) { cli_error("psd: missing RECORDS.csv (see fairway psd --help)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
     if (!have_dt) { cli_error("psd: --dt is required (the sample interval in seconds)"); return EXIT_USAGE; }
 
     csv_table t;

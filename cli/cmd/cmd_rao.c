@@ -234,6 +234,7 @@ int cmd_rao(int argc, char **argv)
     }
     if (!in) { cli_error("rao: missing CASE.json (see fairway rao --help)"); return EXIT_USAGE; }
     if (!out) { cli_error("-o: missing, give the output FILE (.csv or .json, '-' for stdout)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL}) || cli_check_output("--chart", chart_path, (const char *const[]){in, NULL})) return EXIT_USAGE;
     int json = 0;
     if (!strcmp(fmt, "json")) json = 1;
     else if (strcmp(fmt, "csv")) { cli_error("--format: expected csv or json, got '%s'", fmt); return EXIT_USAGE; }

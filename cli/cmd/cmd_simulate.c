@@ -78,6 +78,8 @@ static int parse_opts(const char *cmd, int argc, char **argv, opts *o, int allow
         else { cli_error("%s: more than one case file given ('%s')", cmd, a); return EXIT_USAGE; }
     }
     if (!o->in) { cli_error("%s: missing CASE.json (see fairway %s --help)", cmd, cmd); return EXIT_USAGE; }
+    const char *const inputs[] = {o->in, NULL};
+    if (cli_check_output("-o", o->out, inputs) || cli_check_output("--csv", o->csv, inputs)) return EXIT_USAGE;
     return 0;
 }
 

@@ -51,6 +51,7 @@ int cmd_spectrum(int argc, char **argv)
         }
     }
     if (!in) { cli_error("spectrum: missing CASE.json (see fairway spectrum --help)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
 
     fw_spectrum spec;
     case_grid grid;

@@ -67,6 +67,7 @@ int cmd_synth(int argc, char **argv)
     if (!in) { cli_error("synth: missing CASE.json (see fairway synth --help)"); return EXIT_USAGE; }
     if (!have_dt) { cli_error("synth: --dt is required"); return EXIT_USAGE; }
     if (!have_dur) { cli_error("synth: --duration is required"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
     if (!(dt > 0.0) || dt > 60.0) { cli_error("--dt: must be in (0, 60] s, got %g", dt); return EXIT_USAGE; }
     if (!(duration > 0.0)) { cli_error("--duration: must be a positive number of seconds, got %g", duration); return EXIT_USAGE; }
     if (records < 1 || records > 1000) { cli_error("--records: must be in 1..1000, got %zu", records); return EXIT_USAGE; }

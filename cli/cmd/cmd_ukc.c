@@ -74,6 +74,7 @@ int cmd_ukc(int argc, char **argv)
         else { cli_error("ukc: more than one case file given ('%s')", a); return EXIT_USAGE; }
     }
     if (!in) { cli_error("ukc: missing CASE.json (see fairway ukc --help)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
     cJSON *o = NULL;
     int rc = result_ukc_ex(in, nsim, (unsigned long long)seed, &o);
     if (rc) return rc;
@@ -96,6 +97,7 @@ int cmd_motion(int argc, char **argv)
         else { cli_error("motion: more than one case file given ('%s')", a); return EXIT_USAGE; }
     }
     if (!in) { cli_error("motion: missing CASE.json (see fairway motion --help)"); return EXIT_USAGE; }
+    if (cli_check_output("-o", out, (const char *const[]){in, NULL})) return EXIT_USAGE;
     transit_case c;
     int rc = transit_case_load(in, &c);
     if (rc) return rc;

@@ -1,0 +1,1 @@
+cp $FIX/cases/pm_hs2_tz8.json c.json && ln -s c.json l.json && { $FAIRWAY spectrum c.json -o ./c.json; r1=$?; $FAIRWAY spectrum ./c.json -o l.json; r2=$?; cmp -s $FIX/cases/pm_hs2_tz8.json c.json && echo "the input is untouched ($r1, $r2)"; rm -f c.json l.json; exit $r1; }
