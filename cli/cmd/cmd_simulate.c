@@ -94,25 +94,11 @@ static void result_opts(const opts *op, result_sim_opts *o, result_sim_extra *x)
     x->csv = NULL;
 }
 
-int cmd_simulate(int argc, char **argv)
+/* Both commands: options, the result function, the JSON (and optimize's CSV). */
+static int run(const char *cmd, int argc, char **argv, int optimize)
 {
     opts op;
-    int rc = parse_opts("simulate", argc, argv, &op, 0);
-    if (rc) return rc < 0 ? EXIT_OK : rc;
-    result_sim_opts o;
-    result_sim_extra x;
-    result_opts(&op, &o, &x);
-    cJSON *root = NULL;
-    if ((rc = result_simulate_ex(op.in, &o, &x, &root))) return rc;
-    rc = cli_write_json(op.out, root);
-    cJSON_Delete(root);
-    return rc;
-}
-
-int cmd_optimize(int argc, char **argv)
-{
-    opts op;
-    int rc = parse_opts("optimize", argc, argv, &op, 1);
+    int rc = parse_opts(cmd, argc, argv, &op, optimize);
     if (rc) return rc < 0 ? EXIT_OK : rc;
     result_sim_opts o;
     result_sim_extra x;
@@ -120,10 +106,14 @@ int cmd_optimize(int argc, char **argv)
     char *csv = NULL;
     if (op.csv) x.csv = &csv;
     cJSON *root = NULL;
-    if ((rc = result_optimize_ex(op.in, &o, &x, &root))) return rc;
-    rc = cli_write_json(op.out, root);
+    rc = optimize ? result_optimize_ex(op.in, &o, &x, &root) : result_simulate_ex(op.in, &o, &x, &root);
+    if (!rc) rc = cli_write_json(op.out, root);
     cJSON_Delete(root);
     if (!rc && csv) rc = cli_write_output(op.csv, csv);
     free(csv);
     return rc;
 }
+
+int cmd_simulate(int argc, char **argv) { return run("simulate", argc, argv, 0); }
+
+int cmd_optimize(int argc, char **argv) { return run("optimize", argc, argv, 1); }
